@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.22)
+project(dmo VERSION 0.1.0 LANGUAGES CXX DESCRIPTION "Discrete Mesh Optimization")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DMO_BUILD_TESTS "Build the test suite" ON)
+option(DMO_BUILD_APPS "Build the dmo command-line tool" ON)
+option(DMO_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
+option(DMO_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(DMO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(DMO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(dmo_warnings INTERFACE)
+target_compile_options(dmo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports false -Wrestrict / -Warray-bounds positives inside libstdc++ (std::string
+# concatenation, std::sort) at -O2 and above (GCC bugs 105329, 107852).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(dmo_warnings INTERFACE -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow)
+endif()
+if(DMO_WARNINGS_AS_ERRORS)
+  target_compile_options(dmo_warnings INTERFACE -Werror)
+endif()
+if(DMO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB DMO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
+add_library(dmo STATIC ${DMO_SOURCES})
+add_library(dmo::dmo ALIAS dmo)
+target_include_directories(dmo PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                               PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(dmo PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen dmo_warnings)
+target_compile_definitions(dmo PUBLIC DMO_VERSION="${PROJECT_VERSION}")
+
+# zlib (optional): lets the VTU reader decode zlib-compressed data arrays,
+# which meshio and VTK write by default. Without it such files are rejected.
+find_package(ZLIB)
+if(ZLIB_FOUND)
+  target_link_libraries(dmo PRIVATE ZLIB::ZLIB)
+  target_compile_definitions(dmo PRIVATE DMO_HAVE_ZLIB)
+endif()
+
+if(DMO_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(DMO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DMO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(DMO_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

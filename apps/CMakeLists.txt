@@ -1,0 +1,8 @@
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+file(GLOB DMO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dmo/*.cpp)
+add_executable(dmo_cli ${DMO_CLI_SOURCES})
+set_target_properties(dmo_cli PROPERTIES OUTPUT_NAME dmo)
+target_link_libraries(dmo_cli PRIVATE dmo CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json dmo_warnings)
+install(TARGETS dmo_cli RUNTIME DESTINATION bin)

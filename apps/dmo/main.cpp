@@ -1,0 +1,288 @@
+// dmo: command-line front end of the library.
+//
+// Exit codes: 0 success; 1 unexpected internal error; 2 invalid command line
+// or options; 3 unreadable or invalid input mesh; 4 output could not be written.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fmt/core.h>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+
+#include "dmo/error.hpp"
+#include "dmo/io.hpp"
+#include "dmo/optimize.hpp"
+#include "dmo/quality.hpp"
+#include "report_json.hpp"
+
+namespace {
+
+constexpr int kExitInternal = 1, kExitUsage = 2, kExitInput = 3, kExitOutput = 4;
+
+const char* kExitCodes =
+    "Exit codes: 0 success, 1 internal error, 2 invalid command line or options,\n"
+    "            3 unreadable or invalid input mesh, 4 output could not be written.";
+
+struct IoArgs {
+    std::string input, output, format = "auto", output_format = "auto", msh_version = "4.1";
+    bool binary = false;
+};
+
+void print_stats(const char* label, const dmo::QualityStats& s, int histogram_rows) {
+    fmt::print("{:<7} min {:.4f}  mean {:.4f}  max {:.4f}  p1 {:.4f}  p5 {:.4f}  inverted {}  ({} elements)\n", label,
+               s.min, s.mean, s.max, s.percentiles.at(0).second, s.percentiles.at(1).second, s.inverted, s.count);
+    if (histogram_rows <= 0) return;
+    const std::size_t peak = *std::max_element(s.histogram.begin(), s.histogram.end());
+    const double width = 1.0 / static_cast<double>(s.histogram.size());
+    for (std::size_t b = 0; b < s.histogram.size(); ++b) {
+        const int bar = peak ? static_cast<int>(40.0 * static_cast<double>(s.histogram[b]) / static_cast<double>(peak)) : 0;
+        fmt::print("  [{:.2f},{:.2f}{} {:>8} {}\n", static_cast<double>(b) * width, static_cast<double>(b + 1) * width,
+                   b + 1 == s.histogram.size() ? "]" : ")", s.histogram[b], std::string(static_cast<std::size_t>(bar), '#'));
+    }
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(a, b, ec)) return true;
+    return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
+void refuse_overwrite(const IoArgs& io) {
+    if (same_file(io.input, io.output))
+        throw dmo::OptionError("output '" + io.output + "' is the input file; dmo never overwrites its input");
+}
+
+dmo::WriteOptions write_options(const IoArgs& io) {
+    if (io.msh_version != "4.1" && io.msh_version != "2.2")
+        throw dmo::OptionError("--msh-version must be 2.2 or 4.1 (got '" + io.msh_version + "')");
+    dmo::WriteOptions w;
+    w.binary = io.binary;
+    w.msh_version = io.msh_version;
+    return w;
+}
+
+void add_output_options(CLI::App* cmd, IoArgs& io) {
+    cmd->add_option("--output-format", io.output_format, "Output format (default: from the extension)");
+    cmd->add_option("--msh-version", io.msh_version, "Gmsh version to write: 4.1 (default) or 2.2");
+    cmd->add_flag("--binary", io.binary, "Write the binary variant (PLY, STL, Gmsh, VTK)");
+}
+
+// One progress line on a terminal, nothing otherwise.
+std::function<void(int, double, double)> progress_line(bool enabled) {
+    if (!enabled || !isatty(fileno(stderr))) return {};
+    return [](int sweep, double lo, double mean) {
+        std::fprintf(stderr, "\rsweep %4d  min %.4f  mean %.4f", sweep, lo, mean);
+        std::fflush(stderr);
+    };
+}
+
+struct OptimizeArgs {
+    IoArgs io;
+    std::string boundary, metric = "mean_ratio", report;
+    int iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 5, max_recenters = 4;
+    double tolerance = 1e-4, feature_angle = 40.0;
+    bool quiet = false;
+};
+
+int run_optimize(const OptimizeArgs& a) {
+    refuse_overwrite(a.io);
+    const dmo::WriteOptions wopt = write_options(a.io);
+    dmo::Mesh mesh = dmo::read_mesh(a.io.input, dmo::parse_format(a.io.format));
+    const auto t0 = std::chrono::steady_clock::now();
+    dmo::OptimizeOptions o;
+    o.metric = dmo::parse_metric(a.metric);
+    o.max_iterations = a.iterations;
+    o.grid = a.grid;
+    o.depth = a.depth;
+    o.tolerance = a.tolerance;
+    o.stall_sweeps = a.stall_sweeps;
+    o.max_recenters = a.max_recenters;
+    o.feature_angle = a.feature_angle;
+    o.threads = a.threads;
+    const dmo::MeshFrame frame = dmo::detect_frame(mesh);
+    if (a.boundary.empty())  // sliding where it is implemented: planar meshes
+        o.boundary = frame.type == dmo::ElementType::Tetrahedron ? dmo::BoundaryMode::Fixed : dmo::BoundaryMode::Slide;
+    else if (a.boundary == "fixed" || a.boundary == "slide")
+        o.boundary = a.boundary == "fixed" ? dmo::BoundaryMode::Fixed : dmo::BoundaryMode::Slide;
+    else
+        throw dmo::OptionError("--boundary must be 'fixed' or 'slide' (got '" + a.boundary + "')");
+    o.progress = progress_line(!a.quiet);
+
+    const std::vector<double> q_before = dmo::element_qualities(mesh, frame, o.metric);
+    const dmo::OptimizeReport r = dmo::optimize(mesh, o);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (o.progress) std::fprintf(stderr, "\n");
+    const std::vector<double> q_after = dmo::element_qualities(mesh, frame, o.metric);
+    const dmo::QualityStats before = dmo::summarize(q_before, a.histogram), after = dmo::summarize(q_after, a.histogram);
+
+    dmo::WriteOptions w = wopt;
+    w.cell_quality = q_after;
+    w.cell_quality_name = dmo::metric_name(o.metric);
+    dmo::write_mesh(a.io.output, mesh, dmo::parse_format(a.io.output_format), w);
+
+    if (!a.quiet) {
+        for (const std::string& warning : r.warnings) fmt::print(stderr, "warning: {}\n", warning);
+        fmt::print("{}: {} vertices ({} interior, {} sliding, {} fixed), {} {} elements\n", a.io.input,
+                   mesh.points.size(), r.vertices.interior, r.vertices.boundary_sliding,
+                   mesh.points.size() - r.vertices.interior - r.vertices.boundary_sliding, q_before.size(),
+                   dmo::element_type_name(frame.type));
+        fmt::print("metric: {}\n", dmo::metric_definition(o.metric));
+        print_stats("before", before, 0);
+        print_stats("after", after, 0);
+        fmt::print("{} sweeps ({}), {} vertex updates in {:.3f} s ({:.0f} updates/s), {} threads\n", r.iterations,
+                   r.stop_reason, r.vertex_updates, seconds,
+                   seconds > 0 ? static_cast<double>(r.vertex_updates) / seconds : 0.0, r.threads);
+        fmt::print("wrote {}\n", a.io.output);
+    }
+    if (!a.report.empty()) {
+        nlohmann::json j = dmo::cli::to_json(r);
+        j["input"] = a.io.input;
+        j["output"] = a.io.output;
+        j["element_type"] = dmo::element_type_name(frame.type);
+        j["metric_definition"] = dmo::metric_definition(o.metric);
+        j["before"] = dmo::cli::to_json(before);
+        j["after"] = dmo::cli::to_json(after);
+        j["options"] = dmo::cli::to_json(o);
+        j["timing"] = {{"seconds", seconds},
+                       {"optimizer_seconds", r.seconds},
+                       {"vertex_updates", r.vertex_updates},
+                       {"updates_per_second", seconds > 0 ? static_cast<double>(r.vertex_updates) / seconds : 0.0}};
+        const std::string text = j.dump(2) + "\n";
+        dmo::write_text_atomically(a.report, text);
+    }
+    return 0;
+}
+
+}  // namespace
+
+namespace {
+
+struct QualityArgs {
+    std::string input, format = "auto", metric = "mean_ratio";
+    bool json = false;
+    int histogram = 10, worst = 0;
+};
+
+int run_quality(const QualityArgs& a) {
+    const dmo::Mesh mesh = dmo::read_mesh(a.input, dmo::parse_format(a.format));
+    const dmo::Metric metric = dmo::parse_metric(a.metric);
+    const dmo::MeshFrame frame = dmo::detect_frame(mesh);
+    const std::vector<double> q = dmo::element_qualities(mesh, frame, metric);
+    const dmo::QualityStats s = dmo::summarize(q, std::max(a.histogram, 1));
+    std::vector<std::size_t> order(q.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    const std::size_t worst = std::min(order.size(), static_cast<std::size_t>(std::max(a.worst, 0)));
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(worst), order.end(),
+                      [&](std::size_t i, std::size_t j) { return q[i] < q[j] || (q[i] == q[j] && i < j); });
+    if (a.json) {
+        nlohmann::json j = dmo::cli::to_json(s);
+        j["input"] = a.input;
+        j["vertices"] = mesh.points.size();
+        j["element_type"] = dmo::element_type_name(frame.type);
+        j["metric"] = dmo::metric_name(metric);
+        j["metric_definition"] = dmo::metric_definition(metric);
+        nlohmann::json list = nlohmann::json::array();
+        for (std::size_t i = 0; i < worst; ++i) list.push_back({{"element", order[i] + 1}, {"quality", q[order[i]]}});
+        j["worst"] = list;
+        fmt::print("{}\n", j.dump(2));
+        return 0;
+    }
+    fmt::print("{}: {} vertices, {} {} elements\nmetric: {}\n", a.input, mesh.points.size(), q.size(),
+               dmo::element_type_name(frame.type), dmo::metric_definition(metric));
+    print_stats("quality", s, a.histogram);
+    for (std::size_t i = 0; i < worst; ++i) fmt::print("  element {:>9}  quality {:.6f}\n", order[i] + 1, q[order[i]]);
+    return 0;
+}
+
+int run_convert(const IoArgs& io) {
+    refuse_overwrite(io);
+    const dmo::Mesh mesh = dmo::read_mesh(io.input, dmo::parse_format(io.format));
+    dmo::write_mesh(io.output, mesh, dmo::parse_format(io.output_format), write_options(io));
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"dmo - Discrete Mesh Optimization: topology-preserving mesh quality improvement by moving vertices"};
+    app.footer(kExitCodes);
+    app.set_version_flag("--version", std::string("dmo ") + DMO_VERSION);
+    app.require_subcommand(1);
+
+    OptimizeArgs opt;
+    CLI::App* optimize = app.add_subcommand("optimize", "Improve element quality by moving vertices");
+    optimize->add_option("input", opt.io.input, "Input mesh")->required();
+    optimize->add_option("-o,--output", opt.io.output, "Output mesh (never the input)")->required();
+    optimize->add_option("--boundary", opt.boundary,
+                         "Boundary vertices: 'slide' along the boundary (default for planar meshes) or 'fixed' "
+                         "(default for tetrahedral meshes)");
+    optimize->add_option("--metric", opt.metric,
+                         "Quality metric: mean_ratio (default), min_angle, radius_ratio, condition, scaled_jacobian");
+    optimize->add_option("--iterations", opt.iterations, "Maximum number of sweeps (default 100)");
+    optimize->add_option("--grid", opt.grid, "Candidates per axis n (default 8)");
+    optimize->add_option("--depth", opt.depth, "Grid shrinks per vertex update, n_greedy of Algorithm 1 (default 3: four grid levels)");
+    optimize->add_option("--tolerance", opt.tolerance,
+                         "Stop when no vertex moves more than this times its local edge length (default 1e-4)");
+    optimize->add_option("--stall-sweeps", opt.stall_sweeps,
+                         "Stop after this many sweeps without a gain in minimum or mean quality (default 5)");
+    optimize->add_option("--max-recenters", opt.max_recenters,
+                         "Border re-centrings allowed per vertex update (default 4)");
+    optimize->add_option("--feature-angle", opt.feature_angle,
+                         "Angle in degrees between adjacent boundary segment or face normals above which an edge "
+                         "is a feature and a boundary vertex a corner (default 40)");
+    optimize->add_option("--threads", opt.threads, "Worker threads (default 0 = all cores)");
+    optimize->add_option("--format", opt.io.format, "Input format (default: from the extension and content)");
+    add_output_options(optimize, opt.io);
+    optimize->add_option("--report", opt.report, "Write a JSON report to this file");
+    optimize->add_option("--histogram", opt.histogram, "Histogram bins in the report (default 10)");
+    optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing but errors");
+
+    QualityArgs qa;
+    CLI::App* quality = app.add_subcommand("quality", "Print mesh quality statistics");
+    quality->add_option("input", qa.input, "Input mesh")->required();
+    quality->add_option("--metric", qa.metric, "Quality metric (default mean_ratio)");
+    quality->add_flag("--json", qa.json, "Print JSON");
+    quality->add_option("--histogram", qa.histogram, "Histogram bins (default 10)");
+    quality->add_option("--worst", qa.worst, "List the N worst elements (1-based ids)");
+    quality->add_option("--format", qa.format, "Input format (default: from the extension and content)");
+
+    IoArgs conv;
+    CLI::App* convert = app.add_subcommand("convert", "Convert a mesh between formats");
+    convert->add_option("input", conv.input, "Input mesh")->required();
+    convert->add_option("output", conv.output, "Output mesh")->required();
+    convert->add_option("--format", conv.format, "Input format (default: from the extension and content)");
+    add_output_options(convert, conv);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : kExitUsage;
+    }
+    try {
+        if (*optimize) return run_optimize(opt);
+        if (*quality) return run_quality(qa);
+        if (*convert) return run_convert(conv);
+    } catch (const dmo::OptionError& e) {
+        fmt::print(stderr, "dmo: error: {}\n", e.what());
+        return kExitUsage;
+    } catch (const dmo::InputError& e) {
+        fmt::print(stderr, "dmo: error: {}\n", e.what());
+        return kExitInput;
+    } catch (const dmo::OutputError& e) {
+        fmt::print(stderr, "dmo: error: {}\n", e.what());
+        return kExitOutput;
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "dmo: error: out of memory\n");
+        return kExitInternal;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "dmo: internal error: {}\n", e.what());
+        return kExitInternal;
+    }
+    return kExitUsage;
+}

@@ -1,0 +1,60 @@
+#include "report_json.hpp"
+
+namespace dmo::cli {
+
+nlohmann::json to_json(const QualityStats& s) {
+    nlohmann::json j;
+    j["count"] = s.count;
+    j["min"] = s.min;
+    j["max"] = s.max;
+    j["mean"] = s.mean;
+    j["inverted"] = s.inverted;
+    nlohmann::json p = nlohmann::json::object();
+    for (const auto& [pct, value] : s.percentiles) p["p" + std::to_string(pct)] = value;
+    j["percentiles"] = p;
+    j["histogram"] = {{"range", {0.0, 1.0}}, {"counts", s.histogram}};
+    return j;
+}
+
+nlohmann::json to_json(const OptimizeOptions& o) {
+    return {{"metric", o.user_metric ? "user" : metric_name(o.metric)},
+            {"grid", o.grid},
+            {"depth", o.depth},
+            {"initial_scale", o.initial_scale},
+            {"max_recenters", o.max_recenters},
+            {"iterations", o.max_iterations},
+            {"tolerance", o.tolerance},
+            {"stall_sweeps", o.stall_sweeps},
+            {"boundary", o.boundary == BoundaryMode::Slide ? "slide" : "fixed"},
+            {"feature_angle", o.feature_angle},
+            {"threads", o.threads},
+            {"active_set", o.active_set},
+            {"fast_path", o.fast_path}};
+}
+
+nlohmann::json to_json(const OptimizeReport& r) {
+    nlohmann::json history = nlohmann::json::array();
+    for (const SweepRecord& s : r.history)
+        history.push_back({{"sweep", s.sweep},
+                           {"min", s.min_quality},
+                           {"mean", s.mean_quality},
+                           {"updates", s.updates},
+                           {"moved", s.moved},
+                           {"max_relative_move", s.max_relative_move}});
+    const VertexCounts& v = r.vertices;
+    return {{"iterations", r.iterations},
+            {"stop_reason", r.stop_reason},
+            {"colors", r.colors},
+            {"threads", r.threads},
+            {"vertices",
+             {{"interior", v.interior},
+              {"boundary_sliding", v.boundary_sliding},
+              {"fixed", v.fixed},
+              {"corners", v.corners},
+              {"non_manifold", v.non_manifold},
+              {"user_fixed", v.user_fixed}}},
+            {"history", history},
+            {"warnings", r.warnings}};
+}
+
+}  // namespace dmo::cli

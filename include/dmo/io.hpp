@@ -1,0 +1,41 @@
+#pragma once
+// Reading and writing meshes. The format comes from the file extension
+// (and, for `.msh`, from the content: Gmsh or JIGSAW), or is named explicitly.
+#include <string>
+#include <vector>
+
+#include "dmo/mesh.hpp"
+
+namespace dmo {
+
+enum class Format { Auto, Off, Obj, Ply, Stl, Medit, Gmsh, Jigsaw, Vtk, Vtu, TetGen };
+
+/// Parses a format name ("off", "obj", "ply", "stl", "mesh"/"medit", "msh"/"gmsh",
+/// "jigsaw", "vtk", "vtu", "node"/"tetgen"); throws OptionError on an unknown name.
+Format parse_format(const std::string& name);
+const char* format_name(Format format);
+
+struct WriteOptions {
+    bool binary = false;                  ///< binary variant where the format has one (PLY, STL, Gmsh, VTK)
+    std::string msh_version = "4.1";      ///< Gmsh version to write: "4.1" or "2.2"
+    /// Optional per-element cell data written as a scalar array where the format
+    /// supports it (VTK, VTU): one value per element of the primary type.
+    std::vector<double> cell_quality;
+    std::string cell_quality_name = "quality";
+};
+
+/// Reads a mesh; throws InputError naming the file, line and problem.
+Mesh read_mesh(const std::string& path, Format format = Format::Auto);
+
+/// Writes a mesh atomically: to a temporary file in the same directory, then
+/// renamed over `path`. On failure no partial file is left. Throws OutputError.
+void write_mesh(const std::string& path, const Mesh& mesh, Format format = Format::Auto,
+                const WriteOptions& options = {});
+
+/// Writes `text` to `path` atomically (temporary file, then rename). Throws OutputError.
+void write_text_atomically(const std::string& path, const std::string& text);
+
+/// The format that read_mesh would pick for `path` (looking at the content for `.msh`).
+Format detect_format(const std::string& path);
+
+}  // namespace dmo

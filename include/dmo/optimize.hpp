@@ -1,0 +1,74 @@
+#pragma once
+// Discrete Mesh Optimization (Zint, Lunz, Grosso, IMR 2019, Algorithm 1):
+// each free vertex is moved to the best of an n x n (x n) grid of candidate
+// positions in its parameter space if that strictly improves its quality (the
+// minimum over its elements); the grid shrinks by 2/(n-1) per level and is
+// re-centred without shrinking when the best candidate lies on its border.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dmo/metrics.hpp"
+#include "dmo/mesh.hpp"
+
+namespace dmo {
+
+enum class BoundaryMode {
+    Fixed,  ///< boundary vertices never move
+    Slide,  ///< boundary vertices move along the boundary (planar meshes: the boundary polyline); corners stay
+};
+
+struct OptimizeOptions {
+    Metric metric = Metric::MeanRatio;  ///< quality metric to maximise the minimum of
+    UserMetric user_metric;             ///< when set, used instead of `metric` (general path)
+    int grid = 8;                       ///< candidates per axis n (>= 3)
+    int depth = 3;                      ///< grid shrinks per vertex update (n_greedy of Algorithm 1: depth + 1 grid levels)
+    double initial_scale = 0.5;         ///< initial grid half-extent as a fraction of the one-ring extent
+    int max_recenters = 4;              ///< bound on border re-centrings per vertex update
+    int max_iterations = 100;           ///< cap on sweeps over the mesh
+    /// Convergence: stop when no vertex moved more than `tolerance` times its
+    /// local edge length, or when, over `stall_sweeps` sweeps, the minimum
+    /// quality did not rise and the mean rose by less than `tolerance`.
+    double tolerance = 1e-4;
+    int stall_sweeps = 5;
+    BoundaryMode boundary = BoundaryMode::Slide;
+    double feature_angle = 40.0;        ///< degrees; boundary turns above it are corners (fixed)
+    int threads = 0;                    ///< worker threads; 0 = all hardware threads
+    bool fast_path = true;              ///< algebraic mean-ratio kernels (tets, planar triangles); false = general path
+    bool active_set = true;             ///< re-optimise only vertices whose one-ring moved (exact)
+    /// Called after every sweep with (sweep, min quality, mean quality); may be empty.
+    std::function<void(int, double, double)> progress;
+};
+
+struct SweepRecord {
+    int sweep = 0;
+    double min_quality = 0, mean_quality = 0;
+    std::size_t updates = 0;  ///< vertex optimisations performed in the sweep
+    std::size_t moved = 0;    ///< vertices that moved
+    double max_relative_move = 0;
+};
+
+struct VertexCounts {
+    std::size_t interior = 0, boundary_sliding = 0, fixed = 0, corners = 0, non_manifold = 0, user_fixed = 0;
+};
+
+struct OptimizeReport {
+    int iterations = 0;               ///< sweeps performed
+    std::size_t vertex_updates = 0;   ///< vertex optimisations performed (skipped vertices not counted)
+    double seconds = 0;               ///< wall time: set-up, colouring and all sweeps
+    int colors = 0;
+    int threads = 1;
+    std::string stop_reason;          ///< "converged: ...", "stalled: ...", or "iteration cap"
+    VertexCounts vertices;
+    std::size_t inverted_before = 0, inverted_after = 0;
+    std::vector<SweepRecord> history;
+    std::vector<std::string> warnings;  ///< e.g. non-manifold vertices held fixed
+};
+
+/// Optimises the vertex positions of `mesh` in place; connectivity, ids and
+/// tags are untouched. Throws OptionError for invalid options and InputError
+/// for meshes it cannot optimise (with the reason).
+OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options = {});
+
+}  // namespace dmo

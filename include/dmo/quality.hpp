@@ -1,0 +1,45 @@
+#pragma once
+// Mesh-wide quality: per-element values and their summary statistics.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "dmo/metrics.hpp"
+#include "dmo/mesh.hpp"
+
+namespace dmo {
+
+struct QualityStats {
+    std::size_t count = 0;      ///< number of elements
+    double min = 0, max = 0, mean = 0;
+    std::size_t inverted = 0;   ///< elements with quality <= 0
+    /// Percentiles 1, 5, 25, 50, 75, 95, 99 (nearest-rank).
+    std::vector<std::pair<int, double>> percentiles;
+    /// Histogram of `histogram.size()` equal bins over [0, 1]; values <= 0 go
+    /// to the first bin, values >= 1 to the last.
+    std::vector<std::size_t> histogram;
+};
+
+/// Statistics of the given qualities with `bins` histogram bins.
+QualityStats summarize(std::span<const double> qualities, int bins = 10);
+
+/// Orientation the quality of a mesh is measured in: tets whose file uses the
+/// other handedness (total signed volume < 0) are measured mirrored, and
+/// planar 2D elements along the plane normal that makes the total area positive.
+struct MeshFrame {
+    ElementType type = ElementType::Triangle;
+    bool planar = false;     ///< 2D elements that all lie in one plane
+    Vec3 normal{0, 0, 1};    ///< plane normal for planar meshes
+    bool mirrored = false;   ///< tets stored in the left-handed convention
+};
+
+/// Detects element type, planarity and orientation convention of `mesh`.
+MeshFrame detect_frame(const Mesh& mesh);
+
+/// Quality of every element of the primary type, in file order. Surface
+/// triangles (non-planar) are measured along their own normal (never negative
+/// unless degenerate).
+std::vector<double> element_qualities(const Mesh& mesh, Metric metric);
+std::vector<double> element_qualities(const Mesh& mesh, const MeshFrame& frame, Metric metric);
+
+}  // namespace dmo

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the build and test dependencies from Debian 12 packages.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends \
+  g++ cmake make libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev python3 python3-numpy python3-meshio

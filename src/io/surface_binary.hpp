@@ -1,0 +1,92 @@
+#pragma once
+// Bounds-checked reading and endian-aware writing of binary numbers, for the
+// binary variants of PLY, STL, legacy VTK and VTU. Every read checks the
+// remaining size first, so truncated or lying files give an InputError.
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace dmo::io::surface {
+
+/// The numeric types that PLY, VTK and VTU files declare.
+enum class NumType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
+
+std::size_t num_size(NumType type);
+bool num_is_integer(NumType type);
+const char* num_name(NumType type);
+
+class ByteReader {
+public:
+    ByteReader(std::string_view data, std::size_t offset, bool big_endian, const std::string& path)
+        : data_(data), pos_(offset), big_endian_(big_endian), path_(path) {}
+
+    std::size_t offset() const { return pos_; }
+    std::size_t remaining() const { return pos_ <= data_.size() ? data_.size() - pos_ : 0; }
+    /// True when `count` values of `size` bytes fit in the remaining data (overflow-safe).
+    bool can_hold(std::uint64_t count, std::size_t size) const { return size == 0 || count <= remaining() / size; }
+
+    /// Fails with "unexpected end of data (<what>)" unless `bytes` remain.
+    void require(std::size_t bytes, const char* what) const;
+    void skip(std::size_t bytes, const char* what) {
+        require(bytes, what);
+        pos_ += bytes;
+    }
+
+    /// Reads one value of `type` converted to double (exact for all but 64-bit integers > 2^53).
+    double read_real(NumType type, const char* what);
+    /// Reads one value of an integer `type`; UInt64 values above INT64_MAX fail.
+    std::int64_t read_integer(NumType type, const char* what);
+
+    template <class T>
+    T read(const char* what) {
+        require(sizeof(T), what);
+        T value;
+        std::memcpy(&value, data_.data() + pos_, sizeof(T));
+        pos_ += sizeof(T);
+        return swap_if_needed(value);
+    }
+
+    [[noreturn]] void fail(const std::string& message) const;
+
+private:
+    template <class T>
+    T swap_if_needed(T value) const {
+        if (big_endian_ == (std::endian::native == std::endian::big)) return value;
+        unsigned char bytes[sizeof(T)];
+        std::memcpy(bytes, &value, sizeof(T));
+        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
+        std::memcpy(&value, bytes, sizeof(T));
+        return value;
+    }
+
+    std::string_view data_;
+    std::size_t pos_;
+    bool big_endian_;
+    const std::string& path_;
+};
+
+/// Writes the bytes of `value` in the requested byte order.
+template <class T>
+void put_binary(std::ostream& out, T value, bool big_endian) {
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    if (big_endian != (std::endian::native == std::endian::big))
+        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
+    out.write(reinterpret_cast<const char*>(bytes), sizeof(T));
+}
+
+/// Appends the bytes of `value` (little-endian) to a byte string.
+template <class T>
+void append_le(std::string& buffer, T value) {
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    if constexpr (std::endian::native == std::endian::big)
+        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
+    buffer.append(reinterpret_cast<const char*>(bytes), sizeof(T));
+}
+
+}  // namespace dmo::io::surface

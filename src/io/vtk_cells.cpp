@@ -1,0 +1,177 @@
+#include "io/vtk_cells.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "dmo/error.hpp"
+#include "io/surface_blocks.hpp"
+#include "io/text_scanner.hpp"
+
+namespace dmo::io::vtk {
+
+int cell_type(ElementType type) {
+    switch (type) {
+        case ElementType::Point: return 1;
+        case ElementType::Line: return 3;
+        case ElementType::Triangle: return 5;
+        case ElementType::Quad: return 9;
+        case ElementType::Tetrahedron: return 10;
+    }
+    return 0;
+}
+
+namespace {
+
+std::string cell_label(std::size_t c) { return "cell " + std::to_string(c + 1); }
+
+void check_node_count(std::int64_t type, std::int64_t expected, std::int64_t actual, std::size_t c,
+                      const std::string& path) {
+    if (actual != expected)
+        fail_file(path, cell_label(c) + ": VTK cell type " + std::to_string(type) + " needs " +
+                            std::to_string(expected) + " nodes, found " + std::to_string(actual));
+}
+
+}  // namespace
+
+void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, const std::string& path) {
+    const std::size_t n = cells.count();
+    if (cells.offsets.size() != n + 1) fail_file(path, "cell offsets do not match the cell count");
+    if ((!cells.ref.empty() && cells.ref.size() != n) || (!cells.entity.empty() && cells.entity.size() != n))
+        fail_file(path, "cell data size does not match the cell count");
+    std::vector<std::int32_t> nodes;
+    for (std::size_t c = 0; c < n; ++c) {
+        const std::int64_t begin = cells.offsets[c];
+        const std::int64_t end = cells.offsets[c + 1];
+        if (begin < 0 || end < begin || end > static_cast<std::int64_t>(cells.connectivity.size()))
+            fail_file(path, cell_label(c) + ": invalid cell offsets " + std::to_string(begin) + ".." + std::to_string(end));
+        nodes.clear();
+        for (std::int64_t i = begin; i < end; ++i) {
+            const std::int64_t v = cells.connectivity[static_cast<std::size_t>(i)];
+            if (v < 0 || v >= static_cast<std::int64_t>(point_count))
+                fail_file(path, cell_label(c) + ": point index " + std::to_string(v) + " out of range [0, " +
+                                    std::to_string(point_count) + ")");
+            nodes.push_back(static_cast<std::int32_t>(v));
+        }
+        const auto k = static_cast<std::int64_t>(nodes.size());
+        const std::optional<std::int32_t> ref = cells.ref.empty() ? std::nullopt : std::optional(cells.ref[c]);
+        const std::optional<std::int32_t> entity = cells.entity.empty() ? std::nullopt : std::optional(cells.entity[c]);
+        auto add = [&](ElementType type, std::size_t first, std::size_t count) {
+            surface::append_element(mesh, type, std::span<const std::int32_t>(nodes.data() + first, count), ref, entity);
+        };
+        const std::int64_t type = cells.types[c];
+        switch (type) {
+            case 1: check_node_count(type, 1, k, c, path); add(ElementType::Point, 0, 1); break;
+            case 3: check_node_count(type, 2, k, c, path); add(ElementType::Line, 0, 2); break;
+            case 5: check_node_count(type, 3, k, c, path); add(ElementType::Triangle, 0, 3); break;
+            case 9: check_node_count(type, 4, k, c, path); add(ElementType::Quad, 0, 4); break;
+            case 10: check_node_count(type, 4, k, c, path); add(ElementType::Tetrahedron, 0, 4); break;
+            case 2:  // poly-vertex
+                if (k < 1) fail_file(path, cell_label(c) + ": empty poly-vertex");
+                for (std::size_t i = 0; i < nodes.size(); ++i) add(ElementType::Point, i, 1);
+                break;
+            case 4:  // polyline
+                if (k < 2) fail_file(path, cell_label(c) + ": a polyline needs at least 2 points");
+                for (std::size_t i = 0; i + 1 < nodes.size(); ++i) add(ElementType::Line, i, 2);
+                break;
+            case 7: {  // polygon: only triangles and quads are part of the mesh model
+                const auto polygon = surface::polygon_type(k);
+                if (!polygon) fail_file(path, cell_label(c) + ": " + surface::polygon_problem(k));
+                add(*polygon, 0, nodes.size());
+                break;
+            }
+            default: fail_file(path, cell_label(c) + ": unsupported VTK cell type " + std::to_string(type));
+        }
+    }
+}
+
+namespace {
+
+constexpr std::array<std::string_view, 4> kRefNames = {"gmsh:physical", "medit:ref", "CellEntityIds", "ref"};
+constexpr std::array<std::string_view, 2> kEntityNames = {"gmsh:geometrical", "entity"};
+
+template <std::size_t N>
+int rank_of(const std::array<std::string_view, N>& names, std::string_view name) {
+    for (std::size_t i = 0; i < N; ++i)
+        if (names[i] == name) return static_cast<int>(i);
+    return INT_MAX;
+}
+
+std::optional<std::vector<std::int32_t>> as_int32(const std::vector<double>& values) {
+    std::vector<std::int32_t> out;
+    out.reserve(values.size());
+    for (double v : values) {
+        if (!(v >= std::numeric_limits<std::int32_t>::min() && v <= std::numeric_limits<std::int32_t>::max()) ||
+            v != std::trunc(v))
+            return std::nullopt;
+        out.push_back(static_cast<std::int32_t>(v));
+    }
+    return out;
+}
+
+}  // namespace
+
+bool CellDataPick::wants(std::string_view name) const {
+    return rank_of(kRefNames, name) < ref_rank_ || rank_of(kEntityNames, name) < entity_rank_;
+}
+
+void CellDataPick::offer(std::string_view name, const std::vector<double>& values) {
+    const int ref_rank = rank_of(kRefNames, name);
+    const int entity_rank = rank_of(kEntityNames, name);
+    if (ref_rank >= ref_rank_ && entity_rank >= entity_rank_) return;
+    auto ints = as_int32(values);
+    if (!ints) return;  // not an integer array: not a reference
+    if (ref_rank < ref_rank_) {
+        ref_rank_ = ref_rank;
+        ref = std::move(*ints);
+    } else {
+        entity_rank_ = entity_rank;
+        entity = std::move(*ints);
+    }
+}
+
+std::size_t cell_count(const Mesh& mesh) {
+    std::size_t n = 0;
+    for (const ElementBlock& block : mesh.blocks) n += block.size();
+    return n;
+}
+
+CellDataOut writer_cell_data(const Mesh& mesh, const WriteOptions& options) {
+    CellDataOut out;
+    const std::size_t cells = cell_count(mesh);
+    bool any_ref = false;
+    for (const ElementBlock& block : mesh.blocks) any_ref = any_ref || !block.ref.empty();
+    if (any_ref) {
+        out.ref.reserve(cells);
+        for (const ElementBlock& block : mesh.blocks) {
+            if (block.ref.empty()) {
+                out.ref.insert(out.ref.end(), block.size(), 0);
+            } else {
+                out.ref.insert(out.ref.end(), block.ref.begin(), block.ref.end());
+            }
+        }
+    }
+    if (!options.cell_quality.empty()) {
+        const ElementType primary = mesh.primary_type();
+        const std::size_t expected = mesh.count_of(primary);
+        if (options.cell_quality.size() != expected)
+            throw OutputError("cell quality has " + std::to_string(options.cell_quality.size()) +
+                              " values, but the mesh has " + std::to_string(expected) + " " +
+                              element_type_name(primary) + " elements");
+        out.quality.reserve(cells);
+        std::size_t next = 0;
+        for (const ElementBlock& block : mesh.blocks) {
+            if (block.type == primary) {
+                out.quality.insert(out.quality.end(), options.cell_quality.begin() + static_cast<std::ptrdiff_t>(next),
+                                   options.cell_quality.begin() + static_cast<std::ptrdiff_t>(next + block.size()));
+                next += block.size();
+            } else {
+                out.quality.insert(out.quality.end(), block.size(), 1.0);
+            }
+        }
+        out.quality_name = options.cell_quality_name.empty() ? "quality" : options.cell_quality_name;
+    }
+    return out;
+}
+
+}  // namespace dmo::io::vtk

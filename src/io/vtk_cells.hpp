@@ -1,0 +1,78 @@
+#pragma once
+// Pieces shared by the legacy VTK (.vtk) and XML VTU (.vtu) readers and
+// writers: VTK cell type codes, the conversion of VTK cell arrays into
+// element blocks, the names of cell arrays taken as references, and the cell
+// data the writers emit.
+#include <climits>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dmo/io.hpp"
+#include "dmo/mesh.hpp"
+
+namespace dmo::io::vtk {
+
+/// VTK cell type code: 1 vertex, 3 line, 5 triangle, 9 quad, 10 tetra.
+int cell_type(ElementType type);
+
+/// Cells as VTK stores them: cell c has the nodes
+/// connectivity[offsets[c] .. offsets[c + 1]) and the type types[c].
+struct CellArrays {
+    std::vector<std::int64_t> offsets{0};
+    std::vector<std::int64_t> connectivity;
+    std::vector<std::int64_t> types;
+    std::vector<std::int32_t> ref;     ///< one per cell, or empty
+    std::vector<std::int32_t> entity;  ///< one per cell, or empty
+
+    std::size_t count() const { return types.size(); }
+};
+
+/// Appends the cells to `mesh` as element blocks (consecutive cells of one
+/// type share a block). Accepted: 1 vertex, 2 poly-vertex (a Point per node),
+/// 3 line, 4 polyline (a Line per segment), 5 triangle, 7 polygon with 3 or 4
+/// nodes, 9 quad, 10 tetra; a split cell's ref/entity go to all its pieces.
+/// Any other type is an InputError "unsupported VTK cell type T". Checks the
+/// offsets and that node indices are in [0, point_count).
+void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, const std::string& path);
+
+/// Chooses, among the cell data arrays of a file, the one taken as the
+/// element reference ("gmsh:physical", "medit:ref", "CellEntityIds", "ref",
+/// in this order of preference) and the one taken as the geometric entity
+/// ("gmsh:geometrical", "entity").
+class CellDataPick {
+public:
+    /// True when an array of this name would be used (so it is worth reading).
+    bool wants(std::string_view name) const;
+    /// Offers the values of array `name`; kept when the name is preferred over
+    /// the current choice and all values are integers in the int32 range.
+    void offer(std::string_view name, const std::vector<double>& values);
+
+    std::vector<std::int32_t> ref;
+    std::vector<std::int32_t> entity;
+
+private:
+    int ref_rank_ = INT_MAX;
+    int entity_rank_ = INT_MAX;
+};
+
+/// The cell data the VTK writers emit, one value per cell in block order.
+struct CellDataOut {
+    std::vector<std::int32_t> ref;  ///< empty when no block has refs; else 0 for blocks without
+    /// options.cell_quality spread over all cells: the value for elements of
+    /// the primary type, and 1 for the other (lower-dimensional) cells, since
+    /// a VTK cell array needs a value for every cell. Empty when no quality was given.
+    std::vector<double> quality;
+    std::string quality_name;
+};
+
+/// Builds the cell data; throws OutputError when options.cell_quality does not
+/// have one value per element of the primary type.
+CellDataOut writer_cell_data(const Mesh& mesh, const WriteOptions& options);
+
+/// Total number of elements over all blocks.
+std::size_t cell_count(const Mesh& mesh);
+
+}  // namespace dmo::io::vtk

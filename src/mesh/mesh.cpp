@@ -1,0 +1,98 @@
+#include "dmo/mesh.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "dmo/error.hpp"
+
+namespace dmo {
+
+int nodes_per_element(ElementType type) {
+    switch (type) {
+        case ElementType::Point: return 1;
+        case ElementType::Line: return 2;
+        case ElementType::Triangle: return 3;
+        case ElementType::Quad: return 4;
+        case ElementType::Tetrahedron: return 4;
+    }
+    return 0;
+}
+
+int topological_dimension(ElementType type) {
+    switch (type) {
+        case ElementType::Point: return 0;
+        case ElementType::Line: return 1;
+        case ElementType::Triangle:
+        case ElementType::Quad: return 2;
+        case ElementType::Tetrahedron: return 3;
+    }
+    return 0;
+}
+
+const char* element_type_name(ElementType type) {
+    switch (type) {
+        case ElementType::Point: return "point";
+        case ElementType::Line: return "line";
+        case ElementType::Triangle: return "triangle";
+        case ElementType::Quad: return "quad";
+        case ElementType::Tetrahedron: return "tetrahedron";
+    }
+    return "?";
+}
+
+ElementType Mesh::primary_type() const {
+    bool has[5] = {false, false, false, false, false};
+    for (const ElementBlock& block : blocks)
+        if (block.size() > 0) has[static_cast<int>(block.type)] = true;
+    if (has[static_cast<int>(ElementType::Tetrahedron)]) return ElementType::Tetrahedron;
+    if (has[static_cast<int>(ElementType::Triangle)]) return ElementType::Triangle;
+    if (has[static_cast<int>(ElementType::Quad)]) return ElementType::Quad;
+    if (has[static_cast<int>(ElementType::Line)]) return ElementType::Line;
+    return ElementType::Point;
+}
+
+std::vector<std::int32_t> Mesh::elements_of(ElementType type) const {
+    std::vector<std::int32_t> out;
+    for (const ElementBlock& block : blocks)
+        if (block.type == type) out.insert(out.end(), block.nodes.begin(), block.nodes.end());
+    return out;
+}
+
+std::size_t Mesh::count_of(ElementType type) const {
+    std::size_t n = 0;
+    for (const ElementBlock& block : blocks)
+        if (block.type == type) n += block.size();
+    return n;
+}
+
+void validate(const Mesh& mesh, const std::string& source) {
+    if (mesh.points.empty()) throw InputError(source + ": the mesh has no vertices");
+    for (std::size_t i = 0; i < mesh.points.size(); ++i)
+        for (double c : mesh.points[i])
+            if (!std::isfinite(c))
+                throw InputError(source + ": vertex " + std::to_string(i + 1) + " has a non-finite coordinate");
+    const auto n = static_cast<std::int64_t>(mesh.points.size());
+    std::size_t total = 0;
+    for (const ElementBlock& block : mesh.blocks) {
+        const int k = nodes_per_element(block.type);
+        if (block.nodes.size() % static_cast<std::size_t>(k) != 0)
+            throw InputError(source + ": a " + element_type_name(block.type) + " block has a partial element");
+        for (std::size_t e = 0; e < block.size(); ++e)
+            for (int j = 0; j < k; ++j) {
+                const std::int32_t v = block.nodes[e * k + j];
+                if (v < 0 || v >= n)
+                    throw InputError(source + ": " + element_type_name(block.type) + " " + std::to_string(e + 1) +
+                                     " refers to vertex " + std::to_string(static_cast<std::int64_t>(v) + 1) +
+                                     ", but there are " + std::to_string(n) + " vertices");
+            }
+        if (!block.ref.empty() && block.ref.size() != block.size())
+            throw InputError(source + ": reference count does not match the element count");
+        total += block.size();
+    }
+    if (total == 0) throw InputError(source + ": the mesh has no elements");
+    for (const auto* list : {&mesh.corners, &mesh.required_vertices})
+        for (std::int32_t v : *list)
+            if (v < 0 || v >= n) throw InputError(source + ": constrained vertex " + std::to_string(v + 1) + " out of range");
+}
+
+}  // namespace dmo

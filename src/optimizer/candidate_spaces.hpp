@@ -1,0 +1,54 @@
+#pragma once
+// Candidate spaces: where a vertex may be. Each maps a D-dimensional
+// parameter to a 3D position; the DMO grid lives in parameter space, so every
+// candidate is already where the vertex is allowed to be (nothing is projected
+// after the move).
+//
+// A space provides:
+//   static constexpr int dims;                 parameter dimension D
+//   Param start() const;                       parameter of the current position
+//   Param extent() const;                      one-ring extent per axis (grid half-extent = scale * extent)
+//   Vec3 map(const Param&) const;              parameter -> position
+#include <array>
+
+#include "dmo/mesh.hpp"
+#include "mesh/vec.hpp"
+#include "optimizer/boundary_curves.hpp"
+
+namespace dmo {
+
+/// A flat D-dimensional grid through `origin` spanned by orthonormal `axes`:
+/// D = 3 for tet interiors, D = 2 for planar meshes (the plane's axes).
+template <int D>
+struct FlatSpace {
+    static constexpr int dims = D;
+    using Param = std::array<double, D>;
+    Vec3 origin{};
+    std::array<Vec3, D> axes{};
+    Param extents{};
+
+    Param start() const { return Param{}; }
+    Param extent() const { return extents; }
+    Vec3 map(const Param& xi) const {
+        Vec3 p = origin;
+        for (int k = 0; k < D; ++k)
+            for (int c = 0; c < 3; ++c)
+                if (axes[k][c] != 0.0) p[c] += xi[k] * axes[k][c];  // exact zero axes keep coordinates exact
+        return p;
+    }
+};
+
+/// Arc length along a frozen input polyline (planar boundaries).
+struct CurveSpace {
+    static constexpr int dims = 1;
+    using Param = std::array<double, 1>;
+    const PolylineCurve* curve = nullptr;
+    double s = 0;
+    double reach = 0;  ///< one-ring extent (largest distance to a neighbour)
+
+    Param start() const { return {s}; }
+    Param extent() const { return {reach}; }
+    Vec3 map(const Param& xi) const { return curve->at(xi[0]); }
+};
+
+}  // namespace dmo

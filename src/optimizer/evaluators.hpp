@@ -1,0 +1,66 @@
+#pragma once
+// Vertex-quality evaluators: the quality of a vertex at a candidate position
+// is the minimum quality of its incident elements with the vertex moved there.
+#include <algorithm>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "dmo/metrics.hpp"
+#include "mesh/topology.hpp"
+
+namespace dmo {
+
+/// Works with any built-in metric or user callable: copies each incident
+/// element, substitutes the candidate, and calls the metric on it.
+class GeneralEvaluator {
+public:
+    GeneralEvaluator(ElementType type, Metric metric, const UserMetric* user) : type_(type), metric_(metric), user_(user) {
+        nodes_ = nodes_per_element(type);
+    }
+
+    /// Gathers the incident elements of `v` from `topology` at the current `points`.
+    void gather(const Topology& topology, const std::vector<Vec3>& points, std::int32_t v, const Vec3& normal) {
+        normal_ = normal;
+        current_ = points[v];
+        pts_.clear();
+        slot_.clear();
+        for (std::int32_t e : topology.vertex_elements.row(v)) {
+            const std::int32_t* nodes = &topology.elements[static_cast<std::size_t>(e) * nodes_];
+            for (int j = 0; j < nodes_; ++j) {
+                pts_.push_back(points[nodes[j]]);
+                if (nodes[j] == v) slot_.push_back(j);
+            }
+        }
+    }
+
+    double at(const Vec3& x) {
+        double q = std::numeric_limits<double>::infinity();
+        const std::size_t count = slot_.size();
+        for (std::size_t e = 0; e < count; ++e) {
+            Vec3 p[4];
+            std::copy_n(&pts_[e * nodes_], nodes_, p);
+            p[slot_[e]] = x;
+            const std::span<const Vec3> view(p, static_cast<std::size_t>(nodes_));
+            q = std::min(q, user_ && *user_ ? (*user_)(type_, view, normal_) : element_quality(metric_, type_, view, normal_));
+        }
+        return q;
+    }
+
+    double current() { return at(current_); }
+    void batch(const Vec3* xs, int count, double* out) {
+        for (int i = 0; i < count; ++i) out[i] = at(xs[i]);
+    }
+
+private:
+    ElementType type_;
+    Metric metric_;
+    const UserMetric* user_;
+    int nodes_ = 3;
+    Vec3 normal_{0, 0, 1};
+    Vec3 current_{};
+    std::vector<Vec3> pts_;
+    std::vector<int> slot_;
+};
+
+}  // namespace dmo

@@ -1,0 +1,255 @@
+// The optimisation driver: set-up (orientation, topology, vertex roles,
+// colouring), then sweeps over the colours until convergence.
+#include "dmo/optimize.hpp"
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "dmo/error.hpp"
+#include "dmo/quality.hpp"
+#include "mesh/topology.hpp"
+#include "mesh/vec.hpp"
+#include "optimizer/candidate_spaces.hpp"
+#include "optimizer/evaluators.hpp"
+#include "optimizer/fast_mean_ratio.hpp"
+#include "optimizer/vertex_roles.hpp"
+#include "optimizer/vertex_search.hpp"
+#include "parallel/coloring.hpp"
+#include "parallel/thread_count.hpp"
+
+namespace dmo {
+namespace {
+
+void check_options(const OptimizeOptions& o) {
+    if (o.grid < 3) throw OptionError("grid must be at least 3 candidates per axis (got " + std::to_string(o.grid) + ")");
+    if (o.grid > 64) throw OptionError("grid must be at most 64 candidates per axis (got " + std::to_string(o.grid) + ")");
+    if (o.depth < 0) throw OptionError("depth must not be negative (got " + std::to_string(o.depth) + ")");
+    if (!(o.initial_scale > 0) || !std::isfinite(o.initial_scale)) throw OptionError("initial scale must be positive");
+    if (o.max_iterations < 0) throw OptionError("iterations must not be negative");
+    if (!(o.tolerance >= 0)) throw OptionError("tolerance must not be negative");
+    if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) throw OptionError("feature angle must be within [0, 180] degrees");
+    if (o.threads < 0) throw OptionError("threads must not be negative");
+    if (o.max_recenters < 0) throw OptionError("max_recenters must not be negative");
+}
+
+// Orthonormal in-plane axes with e1 x e2 = n; exact for axis-aligned planes.
+std::array<Vec3, 2> plane_axes(const Vec3& n) {
+    if (n[0] == 0 && n[1] == 0) return {Vec3{1, 0, 0}, Vec3{0, n[2] > 0 ? 1.0 : -1.0, 0}};
+    const Vec3 helper = std::abs(n[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 e1 = normalized(cross(helper, n));
+    return {e1, cross(n, e1)};
+}
+
+struct Context {
+    Mesh& mesh;
+    const OptimizeOptions& options;
+    MeshFrame frame;
+    Topology topology;
+    VertexRoles roles;
+    std::array<Vec3, 2> axes2{};
+    std::vector<double> local_length;  ///< mean distance to the one-ring at the start
+    SearchParams search;
+};
+
+std::vector<std::int32_t> oriented_elements(const Mesh& mesh, const MeshFrame& frame) {
+    std::vector<std::int32_t> cells = mesh.elements_of(frame.type);
+    if (frame.mirrored)  // normalise left-handed tets; connectivity in the mesh itself is untouched
+        for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) std::swap(cells[e + 1], cells[e + 2]);
+    return cells;
+}
+
+template <int D>
+FlatSpace<D> flat_space(const Context& c, std::int32_t v, const std::array<Vec3, D>& axes) {
+    FlatSpace<D> space;
+    space.origin = c.mesh.points[v];
+    space.axes = axes;
+    for (std::int32_t w : c.topology.vertex_neighbors.row(v)) {
+        const Vec3 d = c.mesh.points[w] - space.origin;
+        for (int k = 0; k < D; ++k) space.extents[k] = std::max(space.extents[k], std::abs(dot(d, axes[k])));
+    }
+    return space;
+}
+
+CurveSpace curve_space(Context& c, std::int32_t v) {
+    const CurvePosition& pos = c.roles.curves.position[v];
+    CurveSpace space;
+    space.curve = &c.roles.curves.curves[static_cast<std::size_t>(pos.curve)];
+    space.s = pos.s;
+    for (std::int32_t w : c.topology.vertex_neighbors.row(v))
+        space.reach = std::max(space.reach, norm(c.mesh.points[w] - c.mesh.points[v]));
+    return space;
+}
+
+// Optimises one vertex; returns its move relative to its local edge length (0 if it stayed).
+template <class Evaluator>
+double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch& scratch) {
+    eval.gather(c.topology, c.mesh.points, v, c.frame.normal);
+    const Vec3 before = c.mesh.points[v];
+    if (c.roles.role[v] == VertexRole::Curve) {
+        const auto r = search_vertex(curve_space(c, v), eval, c.search, scratch);
+        if (!r.improved) return 0.0;
+        c.mesh.points[v] = r.position;
+        c.roles.curves.position[v].s = r.param[0];
+    } else if (c.topology.type == ElementType::Tetrahedron) {
+        const std::array<Vec3, 3> axes{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+        const auto r = search_vertex(flat_space<3>(c, v, axes), eval, c.search, scratch);
+        if (!r.improved) return 0.0;
+        c.mesh.points[v] = r.position;
+    } else {
+        const auto r = search_vertex(flat_space<2>(c, v, c.axes2), eval, c.search, scratch);
+        if (!r.improved) return 0.0;
+        c.mesh.points[v] = r.position;
+    }
+    return norm(c.mesh.points[v] - before) / c.local_length[v];
+}
+
+std::vector<double> qualities(const Context& c) {
+    const std::size_t m = c.topology.element_count();
+    std::vector<double> q(m);
+    const int k = c.topology.nodes;
+    const UserMetric* user = c.options.user_metric ? &c.options.user_metric : nullptr;
+#pragma omp parallel for schedule(static) num_threads(resolve_threads(c.options.threads))
+    for (std::int64_t e = 0; e < static_cast<std::int64_t>(m); ++e) {
+        Vec3 p[4];
+        for (int j = 0; j < k; ++j) p[j] = c.mesh.points[c.topology.elements[static_cast<std::size_t>(e) * k + j]];
+        const std::span<const Vec3> view(p, static_cast<std::size_t>(k));
+        q[static_cast<std::size_t>(e)] =
+            user ? (*user)(c.topology.type, view, c.frame.normal) : element_quality(c.options.metric, c.topology.type, view, c.frame.normal);
+    }
+    return q;
+}
+
+std::pair<double, double> min_mean(const std::vector<double>& q) {
+    if (q.empty()) return {0.0, 0.0};
+    // Serial sum: the same rounding for every thread count.
+    double lo = q[0], sum = 0;
+    for (double v : q) lo = std::min(lo, v), sum += v;
+    return {lo, sum / static_cast<double>(q.size())};
+}
+
+std::size_t count_inverted(const std::vector<double>& q) {
+    return static_cast<std::size_t>(std::count_if(q.begin(), q.end(), [](double v) { return v <= 0; }));
+}
+
+void check_mesh(const Mesh& mesh, const MeshFrame& frame, const OptimizeOptions& o) {
+    if (frame.type != ElementType::Triangle && frame.type != ElementType::Quad && frame.type != ElementType::Tetrahedron)
+        throw InputError(std::string("nothing to optimise: the mesh has no triangles, quads or tetrahedra (only ") +
+                         element_type_name(frame.type) + " elements)");
+    if (!o.user_metric && !metric_supports(o.metric, frame.type))
+        throw OptionError(std::string("metric ") + metric_name(o.metric) + " is not defined for " +
+                          element_type_name(frame.type) + " elements");
+    if (frame.type == ElementType::Tetrahedron && o.boundary == BoundaryMode::Slide)
+        throw OptionError("--boundary slide is not available for tetrahedral meshes yet (boundary surface "
+                          "estimation is not implemented); use --boundary fixed");
+    if (frame.type != ElementType::Tetrahedron && !frame.planar)
+        throw InputError(std::string("the ") + element_type_name(frame.type) +
+                         " mesh is not planar: optimisation on curved surfaces is not implemented yet");
+    (void)mesh;
+}
+
+}  // namespace
+
+OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    check_options(options);
+    validate(mesh, "mesh");
+    OptimizeReport report;
+    Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}};
+    check_mesh(mesh, c.frame, options);
+    c.topology = build_topology(c.frame.type, oriented_elements(mesh, c.frame), mesh.points.size());
+    c.roles = assign_roles(mesh, c.topology, c.frame, options);
+    c.axes2 = plane_axes(c.frame.normal);
+    c.search = {options.grid, options.depth, options.initial_scale, options.max_recenters};
+    report.vertices = c.roles.counts;
+    report.warnings = c.roles.warnings;
+
+    std::vector<std::uint8_t> movable(mesh.points.size(), 0);
+    c.local_length.assign(mesh.points.size(), 1.0);
+    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+        movable[v] = c.roles.role[v] != VertexRole::Fixed;
+        const auto ring = c.topology.vertex_neighbors.row(v);
+        double sum = 0;
+        for (std::int32_t w : ring) sum += norm(mesh.points[w] - mesh.points[v]);
+        if (!ring.empty() && sum > 0) c.local_length[v] = sum / static_cast<double>(ring.size());
+    }
+    const auto colors = color_vertices(c.topology.vertex_neighbors, movable);
+    report.colors = static_cast<int>(colors.size());
+    const int threads = resolve_threads(options.threads);
+    report.threads = threads;
+
+    std::vector<double> q = qualities(c);
+    report.inverted_before = count_inverted(q);
+    auto [last_min, last_mean] = min_mean(q);
+    // active[v]: v or a vertex of its one-ring moved since v was last optimised.
+    std::vector<std::atomic<std::uint8_t>> active(mesh.points.size());
+    for (std::size_t v = 0; v < active.size(); ++v) active[v].store(movable[v], std::memory_order_relaxed);
+
+    const GeneralEvaluator prototype(c.frame.type, options.metric, options.user_metric ? &options.user_metric : nullptr);
+    // The algebraic fast path serves the default metric on tets and planar triangles.
+    const bool fast_ok = options.fast_path && !options.user_metric && options.metric == Metric::MeanRatio &&
+                         (c.frame.type == ElementType::Tetrahedron || (c.frame.type == ElementType::Triangle && c.frame.planar));
+    const ElementType fast = fast_ok ? c.frame.type : ElementType::Point;
+    int stalled = 0;
+    report.stop_reason = "iteration cap";
+    for (int sweep = 1; sweep <= options.max_iterations; ++sweep) {
+        SweepRecord rec;
+        rec.sweep = sweep;
+        for (const auto& group : colors) {
+            std::size_t updates = 0, moved = 0;
+            double max_move = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : updates, moved) reduction(max : max_move)
+            {
+                GeneralEvaluator eval = prototype;
+                FastMeanRatioEvaluator<ElementType::Tetrahedron> fast_tet;
+                FastMeanRatioEvaluator<ElementType::Triangle> fast_tri;
+                SearchScratch scratch;
+#pragma omp for schedule(dynamic, 32)
+                for (std::int64_t i = 0; i < static_cast<std::int64_t>(group.size()); ++i) {
+                    const std::int32_t v = group[static_cast<std::size_t>(i)];
+                    if (options.active_set && !active[v].load(std::memory_order_relaxed)) continue;
+                    active[v].store(0, std::memory_order_relaxed);
+                    ++updates;
+                    const double move = fast == ElementType::Tetrahedron ? update_vertex(c, v, fast_tet, scratch)
+                                        : fast == ElementType::Triangle  ? update_vertex(c, v, fast_tri, scratch)
+                                                                         : update_vertex(c, v, eval, scratch);
+                    if (move <= 0) continue;
+                    ++moved;
+                    max_move = std::max(max_move, move);
+                    active[v].store(1, std::memory_order_relaxed);
+                    for (std::int32_t w : c.topology.vertex_neighbors.row(v))
+                        if (movable[w]) active[w].store(1, std::memory_order_relaxed);
+                }
+            }
+            rec.updates += updates;
+            rec.moved += moved;
+            rec.max_relative_move = std::max(rec.max_relative_move, max_move);
+        }
+        q = qualities(c);
+        std::tie(rec.min_quality, rec.mean_quality) = min_mean(q);
+        report.vertex_updates += rec.updates;
+        report.iterations = sweep;
+        report.history.push_back(rec);
+        if (options.progress) options.progress(sweep, rec.min_quality, rec.mean_quality);
+        if (rec.max_relative_move <= options.tolerance) {
+            report.stop_reason = "converged: no vertex moved more than the tolerance";
+            break;
+        }
+        const bool no_gain = rec.min_quality <= last_min && rec.mean_quality - last_mean < options.tolerance;
+        stalled = no_gain ? stalled + 1 : 0;
+        last_min = std::max(last_min, rec.min_quality);
+        last_mean = std::max(last_mean, rec.mean_quality);
+        if (stalled >= options.stall_sweeps) {
+            report.stop_reason = "stalled: minimum and mean quality stopped improving";
+            break;
+        }
+    }
+    report.inverted_after = count_inverted(q);
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return report;
+}
+
+}  // namespace dmo

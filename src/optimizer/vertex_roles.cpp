@@ -1,0 +1,132 @@
+#include "optimizer/vertex_roles.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "mesh/vec.hpp"
+
+namespace dmo {
+namespace {
+
+// Vertices of lower-dimensional elements are constraints. On planar meshes a
+// boundary edge stored as a Line element only names the boundary (it slides
+// with it), but a Line elsewhere, a Point, or the meeting point of two Lines
+// with different references (two geometric curves) must stay.
+void mark_constraints(const Mesh& mesh, const Topology& topology, std::vector<std::uint8_t>& fixed) {
+    const int primary_dim = topological_dimension(topology.type);
+    std::map<std::pair<std::int32_t, std::int32_t>, bool> boundary_edges;
+    if (primary_dim == 2)
+        for (std::size_t i = 0; i + 1 < topology.boundary_facets.size(); i += 2) {
+            const auto a = topology.boundary_facets[i], b = topology.boundary_facets[i + 1];
+            boundary_edges[{std::min(a, b), std::max(a, b)}] = true;
+        }
+    std::vector<std::int32_t> line_ref(mesh.points.size(), -1);
+    for (const ElementBlock& block : mesh.blocks) {
+        if (topological_dimension(block.type) >= primary_dim) continue;
+        const int k = nodes_per_element(block.type);
+        for (std::size_t e = 0; e < block.size(); ++e) {
+            const std::int32_t* nodes = &block.nodes[e * k];
+            const bool boundary_line = block.type == ElementType::Line &&
+                                       boundary_edges.count({std::min(nodes[0], nodes[1]), std::max(nodes[0], nodes[1])});
+            if (!boundary_line) {
+                for (int j = 0; j < k; ++j) fixed[nodes[j]] = 1;
+                continue;
+            }
+            const std::int32_t ref = block.ref.empty() ? 0 : block.ref[e];
+            for (int j = 0; j < 2; ++j) {
+                if (line_ref[nodes[j]] >= 0 && line_ref[nodes[j]] != ref) fixed[nodes[j]] = 1;
+                line_ref[nodes[j]] = ref;
+            }
+        }
+    }
+}
+
+// Boundary neighbours of each vertex on a 2D mesh (from the boundary edges).
+std::vector<std::vector<std::int32_t>> boundary_neighbors(const Topology& topology, std::size_t n) {
+    std::vector<std::vector<std::int32_t>> adj(n);
+    if (topological_dimension(topology.type) != 2) return adj;
+    for (std::size_t i = 0; i + 1 < topology.boundary_facets.size(); i += 2) {
+        adj[topology.boundary_facets[i]].push_back(topology.boundary_facets[i + 1]);
+        adj[topology.boundary_facets[i + 1]].push_back(topology.boundary_facets[i]);
+    }
+    return adj;
+}
+
+double turn_angle_degrees(const Vec3& a, const Vec3& v, const Vec3& b) {
+    const Vec3 d1 = v - a, d2 = b - v;
+    const double c = dot(d1, d2) / std::sqrt(norm2(d1) * norm2(d2));
+    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace
+
+VertexRoles assign_roles(const Mesh& mesh, const Topology& topology, const MeshFrame& frame,
+                         const OptimizeOptions& options) {
+    const std::size_t n = mesh.points.size();
+    VertexRoles roles;
+    roles.role.assign(n, VertexRole::Interior);
+    std::vector<std::uint8_t> user_fixed(n, 0), constraint(n, 0), used(n, 0);
+    for (std::int32_t v : mesh.corners) user_fixed[v] = 1;
+    for (std::int32_t v : mesh.required_vertices) user_fixed[v] = 1;
+    mark_constraints(mesh, topology, constraint);
+    for (std::int32_t v : topology.elements) used[v] = 1;
+
+    const bool planar_2d = topological_dimension(topology.type) == 2 && frame.planar;
+    std::vector<std::uint8_t> slides(n, 0);
+    const auto adj = boundary_neighbors(topology, planar_2d ? n : 0);
+    std::size_t bow_ties = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+        VertexRole& r = roles.role[v];
+        if (!used[v]) {
+            r = VertexRole::Fixed;  // isolated vertex: kept as it is
+            ++roles.counts.fixed;
+            continue;
+        }
+        if (user_fixed[v] || constraint[v]) {
+            r = VertexRole::Fixed;
+            ++roles.counts.user_fixed;
+            continue;
+        }
+        const bool bow_tie = planar_2d && topology.on_boundary[v] && adj[v].size() != 2;
+        if (topology.non_manifold[v] || bow_tie) {
+            r = VertexRole::Fixed;
+            ++roles.counts.non_manifold;
+            bow_ties += bow_tie;
+            continue;
+        }
+        if (!topology.on_boundary[v]) {
+            ++roles.counts.interior;
+            continue;
+        }
+        r = VertexRole::Fixed;
+        if (planar_2d && options.boundary == BoundaryMode::Slide) {
+            if (turn_angle_degrees(mesh.points[adj[v][0]], mesh.points[v], mesh.points[adj[v][1]]) <= options.feature_angle) {
+                slides[v] = 1;
+                continue;
+            }
+            ++roles.counts.corners;
+            continue;
+        }
+        ++roles.counts.fixed;
+    }
+    if (planar_2d) {
+        std::vector<std::int32_t> edges(topology.boundary_facets.begin(), topology.boundary_facets.end());
+        roles.curves = build_boundary_curves(mesh.points, edges, slides);
+        for (std::size_t v = 0; v < n; ++v)
+            if (slides[v] && roles.curves.position[v].curve >= 0) {
+                roles.role[v] = VertexRole::Curve;
+                ++roles.counts.boundary_sliding;
+            } else if (slides[v]) {
+                ++roles.counts.fixed;
+            }
+    }
+    if (topology.non_manifold_facets > 0)
+        roles.warnings.push_back(std::to_string(topology.non_manifold_facets) +
+                                 " non-manifold facets (shared by more than two elements): their vertices are held fixed");
+    if (bow_ties > 0)
+        roles.warnings.push_back(std::to_string(bow_ties) + " non-manifold boundary vertices held fixed");
+    return roles;
+}
+
+}  // namespace dmo

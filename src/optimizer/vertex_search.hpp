@@ -1,0 +1,106 @@
+#pragma once
+// Algorithm 1 of the paper for one vertex, written once for every candidate
+// space and evaluator (both compile-time policies).
+//
+// The evaluator provides
+//   double current() ;                                      quality at the vertex's stored position
+//   void batch(const Vec3* xs, int count, double* out) ;    vertex quality at each candidate
+#include <array>
+#include <vector>
+
+#include "dmo/mesh.hpp"
+
+namespace dmo {
+
+struct SearchParams {
+    int n = 8;               ///< candidates per axis
+    int depth = 3;           ///< grid shrinks n_greedy: depth + 1 levels (Algorithm 1's inclusive loop 0..n_greedy)
+    double scale = 0.5;      ///< initial half-extent / one-ring extent
+    int max_recenters = 4;   ///< border re-centrings allowed per update
+};
+
+/// Per-thread buffers reused across vertices (no allocation in the inner loop).
+struct SearchScratch {
+    std::vector<Vec3> positions;
+    std::vector<double> qualities;
+};
+
+template <int D>
+struct SearchResult {
+    bool improved = false;
+    double quality = 0;          ///< best quality found (the start quality when not improved)
+    double start_quality = 0;
+    std::array<double, D> param{};
+    Vec3 position{};
+};
+
+/// Cached (n-1-2i)/(n-1), i = 0..n-1, per thread.
+inline std::vector<double>& unit_offsets(int n) {
+    thread_local std::vector<double> cache;
+    thread_local int cached_n = -1;
+    if (cached_n != n) {
+        cache.resize(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) cache[static_cast<std::size_t>(i)] = static_cast<double>(n - 1 - 2 * i) / (n - 1);
+        cached_n = n;
+    }
+    return cache;
+}
+
+template <class Space, class Evaluator>
+SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, const SearchParams& p,
+                                        SearchScratch& scratch) {
+    constexpr int D = Space::dims;
+    int count = 1;
+    for (int k = 0; k < D; ++k) count *= p.n;
+    scratch.positions.resize(static_cast<std::size_t>(count));
+    scratch.qualities.resize(static_cast<std::size_t>(count));
+
+    SearchResult<D> result;
+    result.start_quality = result.quality = eval.current();
+    result.param = space.start();
+    std::array<double, D> center = result.param, half = space.extent();
+    for (int k = 0; k < D; ++k) half[k] *= p.scale;
+
+    // Offsets (n-1-2i)/(n-1) of candidate i on an axis: symmetric around the centre.
+    std::vector<double>& unit = unit_offsets(p.n);
+    int level = 0, recenters = 0;
+    while (level <= p.depth) {
+        for (int idx = 0; idx < count; ++idx) {
+            std::array<double, D> xi;
+            int rest = idx;
+            for (int k = D - 1; k >= 0; --k) {
+                xi[k] = center[k] + half[k] * unit[static_cast<std::size_t>(rest % p.n)];
+                rest /= p.n;
+            }
+            scratch.positions[static_cast<std::size_t>(idx)] = space.map(xi);
+        }
+        eval.batch(scratch.positions.data(), count, scratch.qualities.data());
+        int best = 0;
+        for (int idx = 1; idx < count; ++idx)  // strict '>' : ties go to the lowest index
+            if (scratch.qualities[static_cast<std::size_t>(idx)] > scratch.qualities[static_cast<std::size_t>(best)])
+                best = idx;
+        if (scratch.qualities[static_cast<std::size_t>(best)] > result.quality) {
+            result.improved = true;
+            result.quality = scratch.qualities[static_cast<std::size_t>(best)];
+            result.position = scratch.positions[static_cast<std::size_t>(best)];
+            bool border = false;
+            int rest = best;
+            for (int k = D - 1; k >= 0; --k) {
+                const int i = rest % p.n;
+                rest /= p.n;
+                center[k] += half[k] * unit[static_cast<std::size_t>(i)];
+                border = border || i == 0 || i == p.n - 1;
+            }
+            result.param = center;
+            if (border && recenters < p.max_recenters) {  // Algorithm 1, lines 21-22: move, do not shrink
+                ++recenters;
+                continue;
+            }
+        }
+        for (int k = 0; k < D; ++k) half[k] *= 2.0 / (p.n - 1);
+        ++level;
+    }
+    return result;
+}
+
+}  // namespace dmo

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+file(GLOB DMO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
+add_executable(dmo_tests ${DMO_TEST_SOURCES})
+target_link_libraries(dmo_tests PRIVATE dmo GTest::gtest_main dmo_warnings)
+target_include_directories(dmo_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dmo_tests PRIVATE
+  DMO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DMO_REPO_DATA="${PROJECT_SOURCE_DIR}/data"
+  DMO_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
+include(GoogleTest)
+gtest_discover_tests(dmo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# CLI end-to-end tests (exit codes, atomic output, reports).
+if(DMO_BUILD_APPS)
+  add_test(NAME cli_end_to_end
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:dmo_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
+  find_program(DMO_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(DMO_PYTHON3)
+    add_test(NAME io_meshio_cross_check
+             COMMAND ${DMO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/io/meshio_cross_check.py $<TARGET_FILE:dmo_cli>)
+    set_tests_properties(io_meshio_cross_check PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endif()
+endif()

@@ -1,0 +1,223 @@
+// Properties of the optimizer on generated meshes: quality never drops, nothing
+// inverts, fixed vertices stay bit-identical, boundaries stay on the boundary,
+// results are identical for any thread count and with or without the active set.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "dmo/error.hpp"
+#include "dmo/optimize.hpp"
+#include "dmo/quality.hpp"
+#include "support/test_meshes.hpp"
+
+namespace dmo {
+namespace {
+
+double min_quality(const Mesh& m) {
+    const auto q = element_qualities(m, Metric::MeanRatio);
+    return *std::min_element(q.begin(), q.end());
+}
+
+OptimizeOptions quick(int iterations = 3) {
+    OptimizeOptions o;
+    o.grid = 5;
+    o.depth = 2;
+    o.max_iterations = iterations;
+    return o;
+}
+
+bool on_square_boundary(const Vec3& p) { return p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1; }
+
+TEST(Optimizer, TetInteriorImprovesMonotonicallyAndKeepsBoundary) {
+    Mesh m = test::jittered_tet_cube(4, 0.35);
+    const Mesh input = m;
+    OptimizeOptions o = quick(4);
+    o.boundary = BoundaryMode::Fixed;
+    const OptimizeReport r = optimize(m, o);
+    double previous = min_quality(input);
+    for (const SweepRecord& s : r.history) {
+        EXPECT_GE(s.min_quality, previous);
+        previous = s.min_quality;
+    }
+    EXPECT_GT(min_quality(m), min_quality(input) + 0.05);
+    EXPECT_EQ(r.inverted_after, 0u);
+    EXPECT_EQ(m.blocks[0].nodes, input.blocks[0].nodes);
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+        const Vec3& p = input.points[v];
+        const bool boundary = std::min({p[0], p[1], p[2]}) == 0 || std::max({p[0], p[1], p[2]}) == 1;
+        if (boundary) {
+            EXPECT_EQ(m.points[v], p) << "boundary vertex " << v << " moved";
+        }
+        moved += m.points[v] != p;
+    }
+    EXPECT_GT(moved, 0u);
+}
+
+TEST(Optimizer, PlanarTrianglesSlideAlongBoundaryAndKeepCorners) {
+    Mesh m = test::jittered_square(10, 0.4, false);
+    // Jitter boundary vertices along the boundary as well, so sliding has work to do.
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+        Vec3& p = m.points[v];
+        const bool corner = (p[0] == 0 || p[0] == 1) && (p[1] == 0 || p[1] == 1);
+        if (corner) continue;
+        if (p[1] == 0 || p[1] == 1) p[0] += 0.03 * std::sin(37.0 * static_cast<double>(v));
+        else if (p[0] == 0 || p[0] == 1) p[1] += 0.03 * std::sin(37.0 * static_cast<double>(v));
+    }
+    const Mesh input = m;
+    OptimizeOptions o = quick(5);
+    const OptimizeReport r = optimize(m, o);
+    EXPECT_EQ(r.vertices.corners, 4u);
+    EXPECT_GT(r.vertices.boundary_sliding, 30u);
+    std::size_t slid = 0;
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+        const Vec3& p = input.points[v];
+        EXPECT_EQ(m.points[v][2], 0.0);
+        if (!on_square_boundary(p)) continue;
+        EXPECT_TRUE(on_square_boundary(m.points[v])) << "boundary vertex " << v << " left the outline";
+        // Each straight side keeps its constant coordinate exactly.
+        if (p[0] == 0 || p[0] == 1) {
+            EXPECT_EQ(m.points[v][0], p[0]);
+        }
+        if (p[1] == 0 || p[1] == 1) {
+            EXPECT_EQ(m.points[v][1], p[1]);
+        }
+        const bool corner = (p[0] == 0 || p[0] == 1) && (p[1] == 0 || p[1] == 1);
+        if (corner) {
+            EXPECT_EQ(m.points[v], p);
+        }
+        slid += m.points[v] != p;
+    }
+    EXPECT_GT(slid, 0u);
+    EXPECT_GT(min_quality(m), min_quality(input));
+}
+
+TEST(Optimizer, FixedBoundaryModeKeepsPlanarBoundaryBitIdentical) {
+    Mesh m = test::jittered_square(8, 0.4, true);
+    const Mesh input = m;
+    OptimizeOptions o = quick(3);
+    o.boundary = BoundaryMode::Fixed;
+    optimize(m, o);
+    for (std::size_t v = 0; v < m.points.size(); ++v)
+        if (on_square_boundary(input.points[v])) {
+            EXPECT_EQ(m.points[v], input.points[v]);
+        }
+    EXPECT_GT(min_quality(m), min_quality(input));
+}
+
+TEST(Optimizer, IdenticalForOneAndTwoThreads) {
+    for (int kind = 0; kind < 3; ++kind) {
+        SCOPED_TRACE(kind);
+        Mesh a = kind == 0 ? test::jittered_tet_cube(8, 0.35) : test::jittered_square(40, 0.4, kind == 2);
+        Mesh b = a;
+        OptimizeOptions o = quick(3);
+        o.grid = 4;
+        o.depth = 1;
+        o.boundary = kind == 0 ? BoundaryMode::Fixed : BoundaryMode::Slide;
+        o.threads = 1;
+        const OptimizeReport ra = optimize(a, o);
+        o.threads = 2;
+        const OptimizeReport rb = optimize(b, o);
+        EXPECT_EQ(rb.threads, 2);
+        EXPECT_EQ(a.points, b.points);
+        EXPECT_EQ(ra.vertex_updates, rb.vertex_updates);
+        EXPECT_EQ(ra.iterations, rb.iterations);
+    }
+}
+
+TEST(Optimizer, ActiveSetChangesNothingButWork) {
+    Mesh a = test::jittered_square(12, 0.4, false);
+    Mesh b = a;
+    OptimizeOptions o = quick(8);
+    o.active_set = true;
+    const OptimizeReport ra = optimize(a, o);
+    o.active_set = false;
+    const OptimizeReport rb = optimize(b, o);
+    EXPECT_EQ(a.points, b.points);
+    EXPECT_LE(ra.vertex_updates, rb.vertex_updates);
+}
+
+TEST(Optimizer, MirroredTetConventionIsDetected) {
+    Mesh a = test::jittered_tet_cube(3, 0.3);
+    Mesh b = a;
+    for (std::size_t e = 0; e < b.blocks[0].size(); ++e) std::swap(b.blocks[0].nodes[4 * e + 1], b.blocks[0].nodes[4 * e + 2]);
+    const Mesh b_input = b;
+    OptimizeOptions o = quick(2);
+    o.boundary = BoundaryMode::Fixed;
+    const OptimizeReport rb = optimize(b, o);
+    optimize(a, o);
+    EXPECT_EQ(rb.inverted_before, 0u);
+    EXPECT_EQ(a.points, b.points);
+    EXPECT_EQ(b.blocks[0].nodes, b_input.blocks[0].nodes);  // connectivity restored as given
+}
+
+TEST(Optimizer, UntanglesAnInvertedTriangle) {
+    Mesh m = test::jittered_square(6, 0.0, false);
+    // Push one interior vertex across its neighbours: some triangles invert.
+    m.points[static_cast<std::size_t>(3 * 7 + 3)][0] += 0.25;
+    ASSERT_LE(min_quality(m), 0.0);
+    OptimizeOptions o;
+    const OptimizeReport r = optimize(m, o);
+    EXPECT_GT(r.inverted_before, 0u);
+    EXPECT_EQ(r.inverted_after, 0u);
+    EXPECT_GT(min_quality(m), 0.5);
+}
+
+TEST(Optimizer, UserMetricIsUsed) {
+    Mesh m = test::jittered_square(5, 0.3, false);
+    std::atomic<long> calls{0};
+    OptimizeOptions o = quick(1);
+    o.user_metric = [&](ElementType type, std::span<const Vec3> p, const Vec3& n) {
+        ++calls;
+        return element_quality(Metric::ScaledJacobian, type, p, n);
+    };
+    optimize(m, o);
+    EXPECT_GT(calls.load(), 1000);
+}
+
+TEST(Optimizer, NonManifoldEdgeIsHeldFixedWithWarning) {
+    Mesh m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.6, 0.4, 0}};
+    ElementBlock b;
+    b.type = ElementType::Triangle;
+    b.nodes = {0, 1, 2, 1, 0, 3, 0, 1, 4};  // edge 0-1 used three times
+    m.blocks.push_back(b);
+    OptimizeOptions o;
+    OptimizeReport r;
+    EXPECT_NO_THROW(r = optimize(m, o));
+    EXPECT_FALSE(r.warnings.empty());
+    EXPECT_EQ(m.points[0], (Vec3{0, 0, 0}));
+    EXPECT_EQ(m.points[1], (Vec3{1, 0, 0}));
+}
+
+TEST(Optimizer, ConvergesBeforeTheCap) {
+    Mesh m = test::jittered_square(6, 0.3, false);
+    OptimizeOptions o;
+    o.max_iterations = 200;
+    const OptimizeReport r = optimize(m, o);
+    EXPECT_LT(r.iterations, 200);
+    EXPECT_NE(r.stop_reason, "iteration cap");
+}
+
+TEST(Optimizer, RejectsBadOptionsAndMeshes) {
+    Mesh m = test::jittered_square(3, 0.0, false);
+    OptimizeOptions o;
+    o.grid = 2;
+    EXPECT_THROW(optimize(m, o), OptionError);
+    o = {};
+    o.metric = Metric::RadiusRatio;
+    Mesh q = test::jittered_square(3, 0.0, true);
+    EXPECT_THROW(optimize(q, o), OptionError);
+    Mesh t = test::jittered_tet_cube(2, 0.0);
+    EXPECT_THROW(optimize(t, OptimizeOptions{}), OptionError);  // slide not available on tets yet
+    Mesh empty;
+    EXPECT_THROW(optimize(empty, OptimizeOptions{}), InputError);
+    Mesh nan = test::jittered_square(3, 0.0, false);
+    nan.points[5][0] = std::nan("");
+    EXPECT_THROW(optimize(nan, OptimizeOptions{}), InputError);
+}
+
+}  // namespace
+}  // namespace dmo

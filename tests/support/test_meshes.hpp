@@ -1,0 +1,83 @@
+#pragma once
+// Small generated meshes for optimizer tests: structured grids whose interior
+// vertices are jittered by a fraction of the spacing (without inverting).
+#include <cstdint>
+#include <random>
+
+#include "dmo/mesh.hpp"
+
+namespace dmo::test {
+
+inline std::int32_t grid_index(int i, int j, int k, int n) { return (k * (n + 1) + j) * (n + 1) + i; }
+
+/// Unit cube split into n^3 cells of 6 tets each (Kuhn subdivision); interior
+/// vertices jittered by up to `jitter` times the spacing.
+inline Mesh jittered_tet_cube(int n, double jitter, unsigned seed = 1) {
+    Mesh m;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double h = 1.0 / n;
+    for (int k = 0; k <= n; ++k)
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i) {
+                Vec3 p{i * h, j * h, k * h};
+                const bool interior = i > 0 && j > 0 && k > 0 && i < n && j < n && k < n;
+                if (interior)
+                    for (double& c : p) c += jitter * h * u(rng);
+                m.points.push_back(p);
+            }
+    ElementBlock tets;
+    tets.type = ElementType::Tetrahedron;
+    // Kuhn: the 6 tets along the main diagonal, each a path 0 -> ... -> 7 through the cube corners.
+    static constexpr int paths[6][3] = {{1, 2, 4}, {1, 4, 2}, {2, 1, 4}, {2, 4, 1}, {4, 1, 2}, {4, 2, 1}};
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                auto corner = [&](int bits) { return grid_index(i + (bits & 1), j + ((bits >> 1) & 1), k + ((bits >> 2) & 1), n); };
+                for (const auto& p : paths) {
+                    const int b1 = p[0], b2 = p[0] | p[1], b3 = 7;
+                    std::int32_t t[4] = {corner(0), corner(b1), corner(b2), corner(b3)};
+                    // Orient positively.
+                    const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]], &d = m.points[t[3]];
+                    const Vec3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+                        e3{d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+                    const double det = e1[0] * (e2[1] * e3[2] - e2[2] * e3[1]) - e1[1] * (e2[0] * e3[2] - e2[2] * e3[0]) +
+                                       e1[2] * (e2[0] * e3[1] - e2[1] * e3[0]);
+                    if (det < 0) std::swap(t[1], t[2]);
+                    tets.nodes.insert(tets.nodes.end(), t, t + 4);
+                }
+            }
+    m.blocks.push_back(std::move(tets));
+    return m;
+}
+
+/// Unit square with n x n cells: quads, or each cell split into two triangles.
+inline Mesh jittered_square(int n, double jitter, bool quads, unsigned seed = 1) {
+    Mesh m;
+    m.dimension = 2;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double h = 1.0 / n;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            Vec3 p{i * h, j * h, 0.0};
+            if (i > 0 && j > 0 && i < n && j < n) p[0] += jitter * h * u(rng), p[1] += jitter * h * u(rng);
+            m.points.push_back(p);
+        }
+    ElementBlock block;
+    block.type = quads ? ElementType::Quad : ElementType::Triangle;
+    auto id = [&](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            if (quads) {
+                block.nodes.insert(block.nodes.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+            } else {
+                block.nodes.insert(block.nodes.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+                block.nodes.insert(block.nodes.end(), {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+            }
+        }
+    m.blocks.push_back(std::move(block));
+    return m;
+}
+
+}  // namespace dmo::test
