@@ -12,6 +12,7 @@ option(DMO_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(DMO_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(DMO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DMO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DMO_NATIVE "Optimise for the build machine's CPU (-march=native: wider SIMD for the candidate batches)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -29,6 +30,10 @@ endif()
 if(DMO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(DMO_NATIVE)
+  add_compile_options(-march=native)
 endif()
 
 file(GLOB DMO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)

@@ -7,22 +7,33 @@ namespace dmo::io::gmsh {
 
 std::optional<ElementType> element_type_from_gmsh(std::int64_t code) {
     switch (code) {
-        case 15: return ElementType::Point;
-        case 1: return ElementType::Line;
-        case 2: return ElementType::Triangle;
-        case 3: return ElementType::Quad;
-        case 4: return ElementType::Tetrahedron;
-        default: return std::nullopt;
+        case 15:
+            return ElementType::Point;
+        case 1:
+            return ElementType::Line;
+        case 2:
+            return ElementType::Triangle;
+        case 3:
+            return ElementType::Quad;
+        case 4:
+            return ElementType::Tetrahedron;
+        default:
+            return std::nullopt;
     }
 }
 
 int gmsh_code(ElementType type) {
     switch (type) {
-        case ElementType::Point: return 15;
-        case ElementType::Line: return 1;
-        case ElementType::Triangle: return 2;
-        case ElementType::Quad: return 3;
-        case ElementType::Tetrahedron: return 4;
+        case ElementType::Point:
+            return 15;
+        case ElementType::Line:
+            return 1;
+        case ElementType::Triangle:
+            return 2;
+        case ElementType::Quad:
+            return 3;
+        case ElementType::Tetrahedron:
+            return 4;
     }
     return 0;
 }
@@ -31,29 +42,61 @@ std::string gmsh_type_name(std::int64_t code) {
     // The names of the Gmsh element codes a user is likely to meet; the
     // message for an unsupported element names it so the user knows what to convert.
     switch (code) {
-        case 1: return "2-node line";
-        case 2: return "3-node triangle";
-        case 3: return "4-node quadrangle";
-        case 4: return "4-node tetrahedron";
-        case 5: return "hexahedron";
-        case 6: return "prism";
-        case 7: return "pyramid";
-        case 8: return "3-node second-order line";
-        case 9: return "6-node second-order triangle";
-        case 10: return "9-node second-order quadrangle";
-        case 11: return "10-node second-order tetrahedron";
-        case 12: return "27-node second-order hexahedron";
-        case 13: return "18-node second-order prism";
-        case 14: return "14-node second-order pyramid";
-        case 15: return "point";
-        case 16: return "8-node second-order quadrangle";
-        case 17: return "20-node second-order hexahedron";
-        case 18: return "15-node second-order prism";
-        case 19: return "13-node second-order pyramid";
-        case 20: case 21: case 22: case 23: case 24: case 25: return "higher-order triangle";
-        case 26: case 27: case 28: return "higher-order line";
-        case 29: case 30: case 31: return "higher-order tetrahedron";
-        default: return "unknown element type";
+        case 1:
+            return "2-node line";
+        case 2:
+            return "3-node triangle";
+        case 3:
+            return "4-node quadrangle";
+        case 4:
+            return "4-node tetrahedron";
+        case 5:
+            return "hexahedron";
+        case 6:
+            return "prism";
+        case 7:
+            return "pyramid";
+        case 8:
+            return "3-node second-order line";
+        case 9:
+            return "6-node second-order triangle";
+        case 10:
+            return "9-node second-order quadrangle";
+        case 11:
+            return "10-node second-order tetrahedron";
+        case 12:
+            return "27-node second-order hexahedron";
+        case 13:
+            return "18-node second-order prism";
+        case 14:
+            return "14-node second-order pyramid";
+        case 15:
+            return "point";
+        case 16:
+            return "8-node second-order quadrangle";
+        case 17:
+            return "20-node second-order hexahedron";
+        case 18:
+            return "15-node second-order prism";
+        case 19:
+            return "13-node second-order pyramid";
+        case 20:
+        case 21:
+        case 22:
+        case 23:
+        case 24:
+        case 25:
+            return "higher-order triangle";
+        case 26:
+        case 27:
+        case 28:
+            return "higher-order line";
+        case 29:
+        case 30:
+        case 31:
+            return "higher-order tetrahedron";
+        default:
+            return "unknown element type";
     }
 }
 

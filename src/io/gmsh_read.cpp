@@ -63,7 +63,8 @@ public:
     /// Fails unless `count` items of `item_bytes` fit in the rest of the data.
     void need(std::uint64_t count, std::size_t item_bytes, const char* what) {
         if (item_bytes != 0 && count > (data_.size() - pos_) / item_bytes)
-            fail(std::string(what) + ": " + std::to_string(count) + " declared, but the rest of the file cannot hold them");
+            fail(std::string(what) + ": " + std::to_string(count) +
+                 " declared, but the rest of the file cannot hold them");
     }
     std::size_t pos() const { return pos_; }
 
@@ -137,14 +138,18 @@ public:
                 binary_ ? read_entities_binary() : read_entities_ascii();
             } else if (name == "Nodes") {
                 if (have_nodes_) sc_.fail("a second $Nodes section");
-                if (major_ == 4) binary_ ? read_nodes4_binary() : read_nodes4_ascii();
-                else binary_ ? read_nodes2_binary() : read_nodes2_ascii();
+                if (major_ == 4)
+                    binary_ ? read_nodes4_binary() : read_nodes4_ascii();
+                else
+                    binary_ ? read_nodes2_binary() : read_nodes2_ascii();
                 finish_nodes();
             } else if (name == "Elements") {
                 if (!have_nodes_) sc_.fail("$Elements before $Nodes");
                 if (have_elements_) sc_.fail("a second $Elements section");
-                if (major_ == 4) binary_ ? read_elements4_binary() : read_elements4_ascii();
-                else binary_ ? read_elements2_binary() : read_elements2_ascii();
+                if (major_ == 4)
+                    binary_ ? read_elements4_binary() : read_elements4_ascii();
+                else
+                    binary_ ? read_elements2_binary() : read_elements2_ascii();
                 have_elements_ = true;
             } else {
                 // $NodeData, $ElementData, $Periodic, $PartitionedEntities, $Comments, ...
@@ -196,8 +201,9 @@ private:
         const std::string_view token = sc_.next_token();
         if (token != want) {
             const std::string found = token.empty() ? "end of file" : "'" + std::string(token.substr(0, 40)) + "'";
-            if (binary_) fail_file(path_, "byte " + std::to_string(sc_.offset()) + ": expected " + want + ", found " +
-                                              (token.empty() ? found : "other data (wrong counts or a truncated file?)"));
+            if (binary_)
+                fail_file(path_, "byte " + std::to_string(sc_.offset()) + ": expected " + want + ", found " +
+                                     (token.empty() ? found : "other data (wrong counts or a truncated file?)"));
             sc_.fail("expected " + want + ", found " + found + " (wrong counts?)");
         }
     }
@@ -224,7 +230,8 @@ private:
         if (header == "$NOD" || header == "$NOE")
             sc_.fail("MSH version 1 files are not supported (convert to MSH 2.2 or 4.1)");
         if (header != "$MeshFormat")
-            sc_.fail("expected $MeshFormat at the start of a Gmsh file, found '" + std::string(header.substr(0, 40)) + "'");
+            sc_.fail("expected $MeshFormat at the start of a Gmsh file, found '" + std::string(header.substr(0, 40)) +
+                     "'");
         const std::string version(sc_.expect_token("MSH version"));
         if (version == "2" || version == "2.0" || version == "2.1" || version == "2.2") {
             major_ = 2;
@@ -245,9 +252,12 @@ private:
             // The integer 1, written in the file's byte order, tells the endianness.
             BinaryCursor cur(data_, sc_.offset(), path_, false);
             const std::int32_t one = cur.read_int("endianness check");
-            if (one == 1) swap_ = false;
-            else if (byteswapped(one) == 1) swap_ = true;
-            else cur.fail("binary endianness check failed (expected the integer 1 after the format line)");
+            if (one == 1)
+                swap_ = false;
+            else if (byteswapped(one) == 1)
+                swap_ = true;
+            else
+                cur.fail("binary endianness check failed (expected the integer 1 after the format line)");
             advance_to(cur.pos());
         }
         expect_end("MeshFormat");
@@ -331,7 +341,9 @@ private:
         return p;
     }
 
-    std::int64_t read_tag_ascii(const char* what) { return sc_.read_int_in(what, 0, std::numeric_limits<std::int64_t>::max()); }
+    std::int64_t read_tag_ascii(const char* what) {
+        return sc_.read_int_in(what, 0, std::numeric_limits<std::int64_t>::max());
+    }
 
     void read_nodes2_ascii() {
         const std::int64_t n = sc_.read_int_in("number of nodes", 0, kMaxInt);
@@ -411,7 +423,8 @@ private:
         for (std::uint64_t b = 0; b < blocks; ++b) {
             NodeRun run;
             run.dim = cur.read_int("entity dimension");
-            if (run.dim < 0 || run.dim > 3) cur.fail("entity dimension " + std::to_string(run.dim) + " out of range [0, 3]");
+            if (run.dim < 0 || run.dim > 3)
+                cur.fail("entity dimension " + std::to_string(run.dim) + " out of range [0, 3]");
             run.tag = cur.read_int("entity tag");
             const std::int32_t parametric = cur.read_int("parametric flag");
             if (parametric != 0 && parametric != 1) cur.fail("parametric flag must be 0 or 1");
@@ -473,13 +486,15 @@ private:
 
     ElementType element_type_ascii(std::int64_t code) {
         const auto type = gmsh::element_type_from_gmsh(code);
-        if (!type) sc_.fail("unsupported Gmsh element type " + std::to_string(code) + " (" + gmsh::gmsh_type_name(code) + ")");
+        if (!type)
+            sc_.fail("unsupported Gmsh element type " + std::to_string(code) + " (" + gmsh::gmsh_type_name(code) + ")");
         return *type;
     }
 
     ElementType element_type_binary(std::int64_t code, const BinaryCursor& cur) {
         const auto type = gmsh::element_type_from_gmsh(code);
-        if (!type) cur.fail("unsupported Gmsh element type " + std::to_string(code) + " (" + gmsh::gmsh_type_name(code) + ")");
+        if (!type)
+            cur.fail("unsupported Gmsh element type " + std::to_string(code) + " (" + gmsh::gmsh_type_name(code) + ")");
         return *type;
     }
 
@@ -525,8 +540,8 @@ private:
                          std::to_string(n));
             if (ntags < 0) cur.fail("negative number of tags");
             const int k = nodes_per_element(type);
-            cur.need(static_cast<std::uint64_t>(count), 4 * (1 + static_cast<std::size_t>(ntags) + static_cast<std::size_t>(k)),
-                     "elements");
+            cur.need(static_cast<std::uint64_t>(count),
+                     4 * (1 + static_cast<std::size_t>(ntags) + static_cast<std::size_t>(k)), "elements");
             for (std::int32_t i = 0; i < count; ++i) {
                 const std::int32_t id = cur.read_int("element tag");
                 std::int32_t physical = 0;

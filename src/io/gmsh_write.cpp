@@ -7,7 +7,6 @@
 // or the block number; for 4.1, synthetic $Entities whose physical tags carry
 // the element references (MSH 4.1 has no other place for physical tags).
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
@@ -140,7 +139,8 @@ bool plan_passthrough_entities(const Mesh& mesh, Plan& plan) {
     }
     plan.write_entities = true;
     plan.entities_text = *text;
-    for (const ElementBlock& block : mesh.blocks) plan.element_entity.emplace_back(block.entity.begin(), block.entity.end());
+    for (const ElementBlock& block : mesh.blocks)
+        plan.element_entity.emplace_back(block.entity.begin(), block.entity.end());
     return true;
 }
 
@@ -153,19 +153,23 @@ bool has_references(const Mesh& mesh) {
 
 // Synthetic $Entities for a mesh without usable Gmsh entity data: one entity
 // per (dimension, original entity, reference), with the reference (if not 0)
-// as its physical tag. The original entity tags are kept
-// when they are positive and each carries a single reference.
-void plan_synthetic_entities(const Mesh& mesh, Plan& plan) {
+// as its physical tag. The original entity tags are kept when they are
+// positive and each carries a single reference.
+using EntityKey = std::tuple<int, std::int64_t, std::int32_t>;  // dim, original entity, ref
+
+EntityKey entity_key(const ElementBlock& block, std::size_t e) {
     constexpr std::int64_t kNoEntity = std::numeric_limits<std::int64_t>::min();
-    using Key = std::tuple<int, std::int64_t, std::int32_t>;  // dim, original entity, ref
+    return {entity_dim(block), block.entity.size() == block.size() ? block.entity[e] : kNoEntity,
+            block.ref.size() == block.size() ? block.ref[e] : 0};
+}
+
+void plan_synthetic_entities(const Mesh& mesh, Plan& plan) {
+    using Key = EntityKey;
     std::map<Key, int> tag_of;
     std::vector<Key> order;
     for (const ElementBlock& block : mesh.blocks)
-        for (std::size_t e = 0; e < block.size(); ++e) {
-            const Key key{entity_dim(block), block.entity.size() == block.size() ? block.entity[e] : kNoEntity,
-                          block.ref.size() == block.size() ? block.ref[e] : 0};
-            if (tag_of.emplace(key, 0).second) order.push_back(key);
-        }
+        for (std::size_t e = 0; e < block.size(); ++e)
+            if (const Key key = entity_key(block, e); tag_of.emplace(key, 0).second) order.push_back(key);
     for (int d = 0; d <= 3; ++d) {
         std::set<std::int64_t> seen;
         bool keep = true;
@@ -195,14 +199,12 @@ void plan_synthetic_entities(const Mesh& mesh, Plan& plan) {
             }
     for (const ElementBlock& block : mesh.blocks) {
         std::vector<int>& out = plan.element_entity.emplace_back(block.size());
-        const int k = nodes_per_element(block.type);
+        const auto k = static_cast<std::size_t>(nodes_per_element(block.type));
         for (std::size_t e = 0; e < block.size(); ++e) {
-            const Key key{entity_dim(block), block.entity.size() == block.size() ? block.entity[e] : kNoEntity,
-                          block.ref.size() == block.size() ? block.ref[e] : 0};
-            out[e] = tag_of[key];
+            out[e] = tag_of[entity_key(block, e)];
             Entity& ent = plan.entities.list[slot[{entity_dim(block), out[e]}]];
-            for (int j = 0; j < k; ++j) {
-                const Vec3& p = mesh.points[static_cast<std::size_t>(block.nodes[e * static_cast<std::size_t>(k) + static_cast<std::size_t>(j)])];
+            for (std::size_t j = 0; j < k; ++j) {
+                const Vec3& p = mesh.points[static_cast<std::size_t>(block.nodes[e * k + j])];
                 for (std::size_t c = 0; c < 3; ++c) {
                     ent.box[c] = std::min(ent.box[c], p[c]);
                     ent.box[c + 3] = std::max(ent.box[c + 3], p[c]);
@@ -297,8 +299,10 @@ Plan make_plan(const Mesh& mesh, bool v4) {
         bool known = runs.has_value();
         if (runs)
             for (const NodeRun& r : *runs) known = known && plan.entities.find(r.dim, r.tag) != nullptr;
-        if (known) plan.node_runs = std::move(*runs);
-        else plan.node_runs = {single_node_run(mesh, plan)};
+        if (known)
+            plan.node_runs = std::move(*runs);
+        else
+            plan.node_runs = {single_node_run(mesh, plan)};
     } else if (!plan_without_entities(mesh, plan)) {
         plan_synthetic_entities(mesh, plan);
         plan_runs(mesh, plan);
@@ -324,8 +328,12 @@ void write_physical_names(Sink& out, const Mesh& mesh) {
     }
 }
 
-std::int64_t min_of(const std::vector<std::int64_t>& v) { return v.empty() ? 0 : *std::min_element(v.begin(), v.end()); }
-std::int64_t max_of(const std::vector<std::int64_t>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+std::int64_t min_of(const std::vector<std::int64_t>& v) {
+    return v.empty() ? 0 : *std::min_element(v.begin(), v.end());
+}
+std::int64_t max_of(const std::vector<std::int64_t>& v) {
+    return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+}
 
 void write_entities_binary(Sink& out, const Entities& entities) {
     std::uint64_t counts[4] = {0, 0, 0, 0};
@@ -363,14 +371,16 @@ void write_v4(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     out << "$Nodes\n";
     std::size_t at = 0;
     if (binary) {
-        for (std::int64_t v : {static_cast<std::int64_t>(plan.node_runs.size()), n, min_of(plan.node_tags), max_of(plan.node_tags)})
+        for (std::int64_t v :
+             {static_cast<std::int64_t>(plan.node_runs.size()), n, min_of(plan.node_tags), max_of(plan.node_tags)})
             out.raw<std::uint64_t>(static_cast<std::uint64_t>(v));
         for (const NodeRun& r : plan.node_runs) {
             out.raw<std::int32_t>(r.dim);
             out.raw<std::int32_t>(r.tag);
             out.raw<std::int32_t>(0);
             out.raw<std::uint64_t>(r.count);
-            for (std::size_t i = at; i < at + r.count; ++i) out.raw<std::uint64_t>(static_cast<std::uint64_t>(plan.node_tags[i]));
+            for (std::size_t i = at; i < at + r.count; ++i)
+                out.raw<std::uint64_t>(static_cast<std::uint64_t>(plan.node_tags[i]));
             for (std::size_t i = at; i < at + r.count; ++i)
                 for (double c : mesh.points[i]) out.raw<double>(c);
             at += r.count;
@@ -380,7 +390,8 @@ void write_v4(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
         out << static_cast<std::int64_t>(plan.node_runs.size()) << " " << n << " " << min_of(plan.node_tags) << " "
             << max_of(plan.node_tags) << "\n";
         for (const NodeRun& r : plan.node_runs) {
-            out << std::int64_t{r.dim} << " " << std::int64_t{r.tag} << " 0 " << static_cast<std::int64_t>(r.count) << "\n";
+            out << std::int64_t{r.dim} << " " << std::int64_t{r.tag} << " 0 " << static_cast<std::int64_t>(r.count)
+                << "\n";
             for (std::size_t i = at; i < at + r.count; ++i) out << plan.node_tags[i] << "\n";
             for (std::size_t i = at; i < at + r.count; ++i) {
                 const Vec3& p = mesh.points[i];
@@ -405,7 +416,8 @@ void write_v4(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     out << "$Elements\n";
     const auto nruns = static_cast<std::int64_t>(plan.runs.size());
     if (binary) {
-        for (std::int64_t v : {nruns, total, min_of(all_tags), max_of(all_tags)}) out.raw<std::uint64_t>(static_cast<std::uint64_t>(v));
+        for (std::int64_t v : {nruns, total, min_of(all_tags), max_of(all_tags)})
+            out.raw<std::uint64_t>(static_cast<std::uint64_t>(v));
     } else {
         out << nruns << " " << total << " " << min_of(all_tags) << " " << max_of(all_tags) << "\n";
     }
@@ -426,10 +438,12 @@ void write_v4(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
             if (binary) {
                 out.raw<std::uint64_t>(static_cast<std::uint64_t>(tags[e]));
                 for (std::size_t j = 0; j < k; ++j)
-                    out.raw<std::uint64_t>(static_cast<std::uint64_t>(plan.node_tags[static_cast<std::size_t>(block.nodes[e * k + j])]));
+                    out.raw<std::uint64_t>(
+                        static_cast<std::uint64_t>(plan.node_tags[static_cast<std::size_t>(block.nodes[e * k + j])]));
             } else {
                 out << tags[e];
-                for (std::size_t j = 0; j < k; ++j) out << " " << plan.node_tags[static_cast<std::size_t>(block.nodes[e * k + j])];
+                for (std::size_t j = 0; j < k; ++j)
+                    out << " " << plan.node_tags[static_cast<std::size_t>(block.nodes[e * k + j])];
                 out << "\n";
             }
         }
@@ -480,11 +494,13 @@ void write_v2(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
                 out.raw<std::int32_t>(physical);
                 out.raw<std::int32_t>(elementary);
                 for (std::size_t j = 0; j < k; ++j)
-                    out.raw<std::int32_t>(static_cast<std::int32_t>(plan.node_tags[static_cast<std::size_t>(block.nodes[e * k + j])]));
+                    out.raw<std::int32_t>(
+                        static_cast<std::int32_t>(plan.node_tags[static_cast<std::size_t>(block.nodes[e * k + j])]));
             } else {
                 out << plan.element_tags[b][e] << " " << std::int64_t{code} << " 2 " << std::int64_t{physical} << " "
                     << std::int64_t{elementary};
-                for (std::size_t j = 0; j < k; ++j) out << " " << plan.node_tags[static_cast<std::size_t>(block.nodes[e * k + j])];
+                for (std::size_t j = 0; j < k; ++j)
+                    out << " " << plan.node_tags[static_cast<std::size_t>(block.nodes[e * k + j])];
                 out << "\n";
             }
         }
@@ -497,13 +513,16 @@ void write_v2(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
 
 void write_gmsh(std::ostream& stream, const Mesh& mesh, const WriteOptions& options) {
     bool v4 = true;
-    if (options.msh_version == "2.2" || options.msh_version == "2") v4 = false;
+    if (options.msh_version == "2.2" || options.msh_version == "2")
+        v4 = false;
     else if (options.msh_version != "4.1" && options.msh_version != "4" && !options.msh_version.empty())
         throw OptionError("unsupported Gmsh version '" + options.msh_version + "' (use 2.2 or 4.1)");
     const Plan plan = make_plan(mesh, v4);
     Sink out(stream);
-    if (v4) write_v4(out, mesh, plan, options.binary);
-    else write_v2(out, mesh, plan, options.binary);
+    if (v4)
+        write_v4(out, mesh, plan, options.binary);
+    else
+        write_v2(out, mesh, plan, options.binary);
     out.flush();
 }
 

@@ -35,7 +35,7 @@ std::string slurp(const std::string& path) {
 // JIGSAW .msh files start with "# ..." comments and "MSHID=", Gmsh ones with "$MeshFormat".
 bool looks_like_jigsaw(const std::string& data) {
     const std::size_t gmsh = data.find("$MeshFormat");
-    const std::size_t jig = data.find("MSHID");
+    const std::size_t jig = lower(data).find("mshid");  // JIGSAW keywords are case-insensitive
     return jig != std::string::npos && (gmsh == std::string::npos || jig < gmsh);
 }
 

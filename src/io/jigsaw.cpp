@@ -166,7 +166,8 @@ private:
         to_int(fields_.front(), "MSHID", 0, kMaxInt);
         if (fields_.size() >= 2) {
             const std::string kind = upper(fields_[1]);
-            if (kind.find("GRID") != std::string::npos) fail("JIGSAW grid files (" + kind + ") are not supported, only meshes");
+            if (kind.find("GRID") != std::string::npos)
+                fail("JIGSAW grid files (" + kind + ") are not supported, only meshes");
         }
         have_mshid_ = true;
     }
@@ -184,7 +185,8 @@ private:
             for (int c = 0; c < ndims_; ++c)
                 p[static_cast<std::size_t>(c)] = to_double(fields_[static_cast<std::size_t>(c)], "coordinate");
             mesh_.points.push_back(p);
-            mesh_.point_ref.push_back(static_cast<std::int32_t>(to_int(fields_.back(), "point tag", -kMaxInt - 1, kMaxInt)));
+            mesh_.point_ref.push_back(
+                static_cast<std::int32_t>(to_int(fields_.back(), "point tag", -kMaxInt - 1, kMaxInt)));
         }
         have_points_ = true;
     }
@@ -203,7 +205,8 @@ private:
         for (std::int64_t i = 0; i < n; ++i) {
             record(s.key, fields);
             for (int j = 0; j < k; ++j)
-                block.nodes.push_back(static_cast<std::int32_t>(to_int(fields_[static_cast<std::size_t>(j)], "point index", 0, hi)));
+                block.nodes.push_back(
+                    static_cast<std::int32_t>(to_int(fields_[static_cast<std::size_t>(j)], "point index", 0, hi)));
             block.ref.push_back(static_cast<std::int32_t>(to_int(fields_.back(), "tag", -kMaxInt - 1, kMaxInt)));
         }
         mesh_.blocks.push_back(std::move(block));

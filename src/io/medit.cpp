@@ -41,17 +41,22 @@ struct SkippedSection {
     int reals;
 };
 constexpr SkippedSection kSkippedSections[] = {
-    {"Normals", 0, -1},          {"Tangents", 0, -1},
-    {"NormalAtVertices", 2, 0},  {"TangentAtVertices", 2, 0},
-    {"NormalAtTriangleVertices", 3, 0}, {"NormalAtQuadrilateralVertices", 3, 0},
-    {"TangentAtEdges", 3, 0},    {"RequiredTriangles", 1, 0},
-    {"RequiredQuadrilaterals", 1, 0}, {"RequiredTetrahedra", 1, 0},
+    {"Normals", 0, -1},
+    {"Tangents", 0, -1},
+    {"NormalAtVertices", 2, 0},
+    {"TangentAtVertices", 2, 0},
+    {"NormalAtTriangleVertices", 3, 0},
+    {"NormalAtQuadrilateralVertices", 3, 0},
+    {"TangentAtEdges", 3, 0},
+    {"RequiredTriangles", 1, 0},
+    {"RequiredQuadrilaterals", 1, 0},
+    {"RequiredTetrahedra", 1, 0},
 };
 
 // Element kinds dmo cannot represent: named in the error so the user knows why.
 constexpr const char* kUnsupportedSections[] = {
-    "Hexahedra",    "Prisms",        "Pyramids",          "EdgesP2",      "TrianglesP2",  "TrianglesP3",
-    "QuadrilateralsQ2", "TetrahedraP2", "TetrahedraP3", "HexahedraQ2", "Polygons", "Polyhedra",
+    "Hexahedra",        "Prisms",       "Pyramids",     "EdgesP2",     "TrianglesP2", "TrianglesP3",
+    "QuadrilateralsQ2", "TetrahedraP2", "TetrahedraP3", "HexahedraQ2", "Polygons",    "Polyhedra",
 };
 
 class MeditReader {
@@ -89,7 +94,8 @@ private:
     std::int64_t read_count(std::string_view section, int values_per_record) {
         const std::int64_t n = sc_.read_int_in("record count", 0, kMaxInt);
         if (static_cast<std::uint64_t>(n) > remaining() / (2 * static_cast<std::size_t>(values_per_record)))
-            sc_.fail(std::string(section) + ": " + std::to_string(n) + " records declared, more than the rest of the file holds");
+            sc_.fail(std::string(section) + ": " + std::to_string(n) +
+                     " records declared, more than the rest of the file holds");
         return n;
     }
 
@@ -169,8 +175,10 @@ private:
             const int line = sc_.line();
             const std::int64_t e = sc_.read_int_in("edge index", 1, kMaxInt);
             edge_refs_.emplace_back(e, line);
-            if (ridges != nullptr) ridges->push_back(static_cast<std::int32_t>(e - 1));
-            else text += std::to_string(e) + "\n";
+            if (ridges != nullptr)
+                ridges->push_back(static_cast<std::int32_t>(e - 1));
+            else
+                text += std::to_string(e) + "\n";
         }
         if (ridges == nullptr) mesh_.passthrough.emplace_back(kRequiredEdges, std::move(text));
     }
@@ -192,7 +200,9 @@ private:
     }
 };
 
-void write_section_header(std::ostream& out, const char* name, std::size_t n) { out << "\n" << name << "\n" << n << "\n"; }
+void write_section_header(std::ostream& out, const char* name, std::size_t n) {
+    out << "\n" << name << "\n" << n << "\n";
+}
 
 }  // namespace
 

@@ -53,7 +53,8 @@ NodeFile read_node_file(const std::string& data, const std::string& path, Mesh& 
     for (std::int64_t i = 0; i < n; ++i) {
         const std::int64_t index = sc.read_int("point index");
         if (i == 0) {
-            if (index != 0 && index != 1) sc.fail("the first point index is " + std::to_string(index) + ", expected 0 or 1");
+            if (index != 0 && index != 1)
+                sc.fail("the first point index is " + std::to_string(index) + ", expected 0 or 1");
             info.base = index;
         } else if (index != info.base + i) {
             sc.fail("point index " + std::to_string(index) + ", expected " + std::to_string(info.base + i) +
@@ -62,7 +63,9 @@ NodeFile read_node_file(const std::string& data, const std::string& path, Mesh& 
         Vec3 p{0.0, 0.0, 0.0};
         for (int c = 0; c < dim; ++c) p[static_cast<std::size_t>(c)] = sc.read_double("coordinate");
         for (std::int64_t a = 0; a < nattr; ++a) sc.read_double("point attribute");
-        if (nmark) mesh.point_ref.push_back(static_cast<std::int32_t>(sc.read_int_in("boundary marker", -kMaxInt - 1, kMaxInt)));
+        if (nmark)
+            mesh.point_ref.push_back(
+                static_cast<std::int32_t>(sc.read_int_in("boundary marker", -kMaxInt - 1, kMaxInt)));
         mesh.points.push_back(p);
     }
     return info;
@@ -77,9 +80,12 @@ void read_ele_file(const std::string& data, const std::string& path, const NodeF
     // Quadratic elements (10-node tetrahedra, 6-node triangles) list their
     // corner nodes first: dmo keeps those and drops the mid-edge nodes.
     ElementType type = ElementType::Tetrahedron;
-    if (per == 4 || per == 10) type = ElementType::Tetrahedron;
-    else if (per == 3 || per == 6) type = ElementType::Triangle;
-    else sc.fail("unsupported number of nodes per element " + std::to_string(per) + " (expected 4, 10, 3 or 6)");
+    if (per == 4 || per == 10)
+        type = ElementType::Tetrahedron;
+    else if (per == 3 || per == 6)
+        type = ElementType::Triangle;
+    else
+        sc.fail("unsupported number of nodes per element " + std::to_string(per) + " (expected 4, 10, 3 or 6)");
     if (type == ElementType::Tetrahedron && mesh.dimension == 2) sc.fail("tetrahedra in a 2D mesh");
     check_count(sc, data.size(), m, 1 + per + nattr, "elements");
 
@@ -92,7 +98,8 @@ void read_ele_file(const std::string& data, const std::string& path, const NodeF
     std::int64_t first_index = 0;
     for (std::int64_t i = 0; i < m; ++i) {
         const std::int64_t index = sc.read_int("element index");
-        if (i == 0) first_index = index;
+        if (i == 0)
+            first_index = index;
         else if (index != first_index + i)
             sc.fail("element index " + std::to_string(index) + ", expected " + std::to_string(first_index + i) +
                     " (elements must be numbered consecutively)");
@@ -105,7 +112,8 @@ void read_ele_file(const std::string& data, const std::string& path, const NodeF
             // The first (region) attribute becomes the reference; region
             // attributes are integers in practice, others are rounded.
             if (a == 0) {
-                if (std::fabs(attr) > static_cast<double>(kMaxInt)) sc.fail("region attribute out of the integer range");
+                if (std::fabs(attr) > static_cast<double>(kMaxInt))
+                    sc.fail("region attribute out of the integer range");
                 block.ref.push_back(static_cast<std::int32_t>(std::lround(attr)));
             }
         }
@@ -128,7 +136,8 @@ void write_tetgen(std::ostream& node_out, std::ostream& ele_out, const Mesh& mes
     // this writer does not produce.
     const ElementType type = mesh.primary_type();
     if (type != ElementType::Tetrahedron && type != ElementType::Triangle)
-        throw OutputError(std::string("TetGen .ele files store tetrahedra or triangles, not ") + element_type_name(type) + "s");
+        throw OutputError(std::string("TetGen .ele files store tetrahedra or triangles, not ") +
+                          element_type_name(type) + "s");
     bool planar = mesh.dimension == 2 && type == ElementType::Triangle;
     for (const Vec3& p : mesh.points) planar = planar && p[2] == 0.0;
 

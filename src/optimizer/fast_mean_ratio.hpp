@@ -10,6 +10,7 @@
 // Candidates of a level are evaluated as a structure-of-arrays batch with the
 // elements in the outer loop and the candidates in the inner, vectorisable loop.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -78,7 +79,8 @@ public:
             for (std::size_t i = 0; i < n; ++i) {
                 const double measure = al - (yx[i] * nx + yy[i] * ny + yz[i] * nz);
                 const double sum_l2 = y2[i] - (yx[i] * sx + yy[i] * sy + yz[i] * sz) + k;
-                q[i] = std::min(q[i], score(measure, sum_l2));
+                const double value = score(measure, sum_l2);
+                q[i] = value < q[i] ? value : q[i];  // branch-free select keeps the loop vectorisable
             }
         }
     }
@@ -89,7 +91,7 @@ public:
 private:
     static double score(double measure, double sum_l2) {
         if constexpr (Type == ElementType::Tetrahedron) {
-            return measure * std::abs(measure) / (sum_l2 * sum_l2 * sum_l2);
+            return measure * std::fabs(measure) / (sum_l2 * sum_l2 * sum_l2);
         } else {
             return measure / sum_l2;
         }

@@ -23,8 +23,8 @@ std::vector<std::string> bad_files() {
     const std::filesystem::path dir = std::filesystem::path(DMO_TEST_DATA) / "bad";
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         const std::string name = entry.path().filename().string();
-        const bool ours = name.rfind("medit_", 0) == 0 || name.rfind("gmsh_", 0) == 0 || name.rfind("jigsaw_", 0) == 0 ||
-                          name.rfind("tetgen_", 0) == 0;
+        const bool ours = name.rfind("medit_", 0) == 0 || name.rfind("gmsh_", 0) == 0 ||
+                          name.rfind("jigsaw_", 0) == 0 || name.rfind("tetgen_", 0) == 0;
         // A TetGen case is a .node/.ele pair, read through its .node file.
         if (ours && entry.path().extension() != ".ele") files.push_back(entry.path().string());
     }

@@ -168,9 +168,10 @@ TEST(GmshRead, V41AsciiEntitiesAndParametricNodes) {
 }
 
 TEST(GmshRead, V41WithoutEntitiesHasNoRefs) {
-    const Mesh m = io::read_gmsh("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 3 1 3\n2 0 0 3\n1\n2\n3\n"
-                                 "0 0 0\n1 0 0\n0 1 0\n$EndNodes\n$Elements\n1 1 1 1\n2 0 2 1\n1 1 2 3\n$EndElements\n",
-                                 "c.msh");
+    const Mesh m = io::read_gmsh(
+        "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 3 1 3\n2 0 0 3\n1\n2\n3\n"
+        "0 0 0\n1 0 0\n0 1 0\n$EndNodes\n$Elements\n1 1 1 1\n2 0 2 1\n1 1 2 3\n$EndElements\n",
+        "c.msh");
     ASSERT_EQ(m.blocks.size(), 1u);
     EXPECT_TRUE(m.blocks[0].ref.empty());
     EXPECT_EQ(m.blocks[0].entity, (std::vector<std::int32_t>{0}));
@@ -253,8 +254,9 @@ TEST(GmshWrite, MeshWithoutRefsGetsEntities) {
 
 // A 4.1 file without $Entities (as polyfem writes them) is written back the same way.
 TEST(GmshWrite, V41WithoutEntitiesRoundTrips) {
-    const std::string text = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 3 1 3\n2 0 0 3\n1\n2\n3\n"
-                             "0 0 0\n1 0 0\n0 1 0\n$EndNodes\n$Elements\n1 1 1 1\n2 0 2 1\n1 1 2 3\n$EndElements\n";
+    const std::string text =
+        "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 3 1 3\n2 0 0 3\n1\n2\n3\n"
+        "0 0 0\n1 0 0\n0 1 0\n$EndNodes\n$Elements\n1 1 1 1\n2 0 2 1\n1 1 2 3\n$EndElements\n";
     const Mesh m = io::read_gmsh(text, "p.msh");
     EXPECT_EQ(write_to_string(m, "4.1", false), text);
 }
@@ -270,7 +272,8 @@ TEST(GmshRead, BigEndianBinary) {
     // A 2.2 binary file as written on a big-endian machine.
     auto be32 = [](std::int32_t v) {
         std::string s(4, '\0');
-        for (int i = 0; i < 4; ++i) s[static_cast<std::size_t>(3 - i)] = static_cast<char>((static_cast<std::uint32_t>(v) >> (8 * i)) & 0xff);
+        for (int i = 0; i < 4; ++i)
+            s[static_cast<std::size_t>(3 - i)] = static_cast<char>((static_cast<std::uint32_t>(v) >> (8 * i)) & 0xff);
         return s;
     };
     auto be64 = [](double d) {
@@ -298,24 +301,31 @@ TEST(GmshRead, BigEndianBinary) {
 
 TEST(GmshRead, Errors) {
     const std::string head = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$EndNodes\n";
-    expect_input_error([&] { io::read_gmsh(head + "$Elements\n1\n1 5 2 0 0 1 2 3 1 2 3 1 2\n$EndElements\n", "h.msh"); },
-                       "h.msh:12: unsupported Gmsh element type 5 (hexahedron)");
-    expect_input_error([&] { io::read_gmsh(head + "$Elements\n1\n1 11 0 1 2 3 1 2 3 1 2 3 1\n$EndElements\n", "q.msh"); },
-                       "unsupported Gmsh element type 11 (10-node second-order tetrahedron)");
+    expect_input_error(
+        [&] { io::read_gmsh(head + "$Elements\n1\n1 5 2 0 0 1 2 3 1 2 3 1 2\n$EndElements\n", "h.msh"); },
+        "h.msh:12: unsupported Gmsh element type 5 (hexahedron)");
+    expect_input_error(
+        [&] { io::read_gmsh(head + "$Elements\n1\n1 11 0 1 2 3 1 2 3 1 2 3 1\n$EndElements\n", "q.msh"); },
+        "unsupported Gmsh element type 11 (10-node second-order tetrahedron)");
     expect_input_error([&] { io::read_gmsh(head + "$Elements\n1\n1 2 0 1 2 4\n$EndElements\n", "u.msh"); },
                        "u.msh:12: element 1 refers to node 4, which is not in $Nodes");
     expect_input_error([&] { io::read_gmsh(head + "$Elements\n2\n1 2 0 1 2 3\n$EndElements\n", "w.msh"); },
                        "w.msh:13:");
     expect_input_error([&] { io::read_gmsh(head + "$Elements\n1\n1 2 0 1 2 3\n1 2 0 1 2 3\n$EndElements\n", "x.msh"); },
                        "expected $EndElements");
-    expect_input_error([&] { io::read_gmsh(head + "$Foo\n1 2 3\n", "f.msh"); }, "section $Foo is not closed by $EndFoo");
+    expect_input_error([&] { io::read_gmsh(head + "$Foo\n1 2 3\n", "f.msh"); },
+                       "section $Foo is not closed by $EndFoo");
     expect_input_error([&] { io::read_gmsh(head, "n.msh"); }, "no $Elements section");
     expect_input_error([&] { io::read_gmsh("$MeshFormat\n4.0 0 8\n$EndMeshFormat\n", "v.msh"); },
                        "unsupported MSH version 4.0");
-    expect_input_error([&] { io::read_gmsh("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1000000000\n1 0 0 0\n", "c.msh"); },
-                       "more than the rest of the file can hold");
-    expect_input_error([&] { io::read_gmsh("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n2\n1 0 0 0\n1 0 0 1\n$EndNodes\n", "d.msh"); },
-                       "duplicate node tag 1");
+    expect_input_error(
+        [&] { io::read_gmsh("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1000000000\n1 0 0 0\n", "c.msh"); },
+        "more than the rest of the file can hold");
+    expect_input_error(
+        [&] {
+            io::read_gmsh("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n2\n1 0 0 0\n1 0 0 1\n$EndNodes\n", "d.msh");
+        },
+        "duplicate node tag 1");
     expect_input_error([&] { io::read_gmsh("$MeshFormat\n2.2 1 8\n\x02\x02\x02\x02\n$EndMeshFormat\n", "e.msh"); },
                        "endianness check failed");
     expect_input_error([&] { io::read_gmsh("", "z.msh"); }, "empty file");

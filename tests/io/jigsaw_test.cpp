@@ -46,8 +46,8 @@ TEST(JigsawRead, Sections) {
 }
 
 TEST(JigsawRead, LowerCaseKeysAnd2d) {
-    const Mesh m = io::read_jigsaw("# planar\nmshid=1\nndims=2\npoint=4\n0;0;0\n1;0;0\n1;1;0\n0;1;0\nquad4=1\n0;1;2;3;9\n",
-                                   "q.msh");
+    const Mesh m = io::read_jigsaw(
+        "# planar\nmshid=1\nndims=2\npoint=4\n0;0;0\n1;0;0\n1;1;0\n0;1;0\nquad4=1\n0;1;2;3;9\n", "q.msh");
     EXPECT_EQ(m.dimension, 2);
     EXPECT_EQ(m.points[2], (Vec3{1, 1, 0}));
     ASSERT_EQ(m.blocks.size(), 1u);
@@ -68,8 +68,10 @@ TEST(JigsawRead, Errors) {
                        "h.msh:7: unsupported JIGSAW section 'HEXA8'");
     expect_input_error([&] { io::read_jigsaw(head + "TRIA3=1\n0;1;3;0\n", "r.msh"); },
                        "r.msh:8: point index 3 out of range [0, 2]");
-    expect_input_error([&] { io::read_jigsaw(head + "TRIA3=1\n0;1;0       \n", "f.msh"); }, "record has 3 fields, expected 4");
-    expect_input_error([&] { io::read_jigsaw(head + "TRIA3=2\n0;1;2;0                    \n", "t.msh"); }, "unexpected end of file");
+    expect_input_error([&] { io::read_jigsaw(head + "TRIA3=1\n0;1;0       \n", "f.msh"); },
+                       "record has 3 fields, expected 4");
+    expect_input_error([&] { io::read_jigsaw(head + "TRIA3=2\n0;1;2;0                    \n", "t.msh"); },
+                       "unexpected end of file");
     expect_input_error([&] { io::read_jigsaw(head + "WHAT=abc\n", "u.msh"); }, "unknown JIGSAW section 'WHAT'");
     expect_input_error([&] { io::read_jigsaw("MSHID=3\nNDIMS=3\nPOINT=1\nnan;0;0;0\n", "n.msh"); }, "n.msh:4:");
     expect_input_error([&] { io::read_jigsaw("MSHID=3\nNDIMS=3\nPOINT=99999999\n0;0;0;0\n", "c.msh"); },

@@ -77,18 +77,20 @@ TEST(MeditRead, SectionsRefsAndConstraints) {
 }
 
 TEST(MeditRead, Dimension2) {
-    const Mesh m = io::read_medit("MeshVersionFormatted 2\nDimension 2\nVertices\n3\n0 0 0\n1 0 0\n0 1 0\n"
-                                  "Triangles\n1\n1 2 3 4\nEnd\n",
-                                  "p.mesh");
+    const Mesh m = io::read_medit(
+        "MeshVersionFormatted 2\nDimension 2\nVertices\n3\n0 0 0\n1 0 0\n0 1 0\n"
+        "Triangles\n1\n1 2 3 4\nEnd\n",
+        "p.mesh");
     EXPECT_EQ(m.dimension, 2);
     EXPECT_EQ(m.points[1], (Vec3{1, 0, 0}));
     EXPECT_EQ(m.blocks.at(0).ref, (std::vector<std::int32_t>{4}));
 }
 
 TEST(MeditRead, MissingEndAndEmptySectionsAreFine) {
-    const Mesh m = io::read_medit("MeshVersionFormatted 1\nDimension 3\nVertices\n3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n"
-                                  "Triangles\n1\n1 2 3 0\nEdges\n0\n End",
-                                  "e.mesh");
+    const Mesh m = io::read_medit(
+        "MeshVersionFormatted 1\nDimension 3\nVertices\n3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n"
+        "Triangles\n1\n1 2 3 0\nEdges\n0\n End",
+        "e.mesh");
     EXPECT_EQ(m.blocks.size(), 1u);
 }
 
@@ -98,12 +100,14 @@ TEST(MeditRead, Errors) {
                        "h.mesh:8: unsupported Medit section 'Hexahedra'");
     expect_input_error([&] { io::read_medit(head + "Bogus\n0\n", "u.mesh"); }, "unknown Medit section 'Bogus'");
     expect_input_error([&] { io::read_medit(head + "Triangles\n1\n1 2 4 0\n", "r.mesh"); }, "r.mesh:10:");
-    expect_input_error([&] { io::read_medit(head + "Triangles\n1\n1 2           \n", "t.mesh"); }, "unexpected end of file");
+    expect_input_error([&] { io::read_medit(head + "Triangles\n1\n1 2           \n", "t.mesh"); },
+                       "unexpected end of file");
     expect_input_error([&] { io::read_medit(head + "Edges\n1\n1 2 0\nRidges\n1\n2\n", "g.mesh"); },
                        "g.mesh:13: edge index 2 out of range [1, 1]");
     expect_input_error([&] { io::read_medit("Vertices\n1\n", "x.mesh"); }, "expected 'MeshVersionFormatted'");
-    expect_input_error([&] { io::read_medit("MeshVersionFormatted 1\nDimension 3\nVertices\n1\nnan 0 0 0\n", "n.mesh"); },
-                       "n.mesh:5:");
+    expect_input_error(
+        [&] { io::read_medit("MeshVersionFormatted 1\nDimension 3\nVertices\n1\nnan 0 0 0\n", "n.mesh"); },
+        "n.mesh:5:");
     expect_input_error(
         [&] { io::read_medit("MeshVersionFormatted 1\nDimension 3\nVertices\n100000000\n0 0 0 0\n", "c.mesh"); },
         "more than the rest of the file");

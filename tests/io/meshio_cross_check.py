@@ -83,7 +83,7 @@ def quad_mesh(rng):
 # Formats
 #
 # name -> (file extension, meshio file_format, meshio write kwargs,
-#          dmo convert flags, cell types it can hold, keeps lower-dimensional cells)
+#          extra `dmo convert` options, cell types it can hold, keeps lower-dimensional cells)
 FORMATS = {
     "medit": (".mesh", "medit", {}, ["--output-format", "mesh"], {"tetra", "triangle", "quad", "line"}, True),
     "gmsh22": (".msh", "gmsh22", {"binary": False}, ["--output-format", "msh", "--msh-version", "2.2"],

@@ -92,8 +92,10 @@ std::vector<std::int32_t> refs_of(const Mesh& mesh, ElementType type) {
     std::vector<std::int32_t> out;
     for (const ElementBlock& b : mesh.blocks) {
         if (b.type != type) continue;
-        if (b.ref.size() == b.size()) out.insert(out.end(), b.ref.begin(), b.ref.end());
-        else out.insert(out.end(), b.size(), 0);
+        if (b.ref.size() == b.size())
+            out.insert(out.end(), b.ref.begin(), b.ref.end());
+        else
+            out.insert(out.end(), b.size(), 0);
     }
     return out;
 }
@@ -114,8 +116,8 @@ TEST_P(SharedRoundTrip, WriteThenReadGivesTheSameMesh) {
     test::expect_same_points(mesh, back);
     // Compared per element kind: a format may split or merge blocks (MSH 4.1
     // groups by entity), and "no references" reads back as zeros or nothing.
-    for (ElementType type : {ElementType::Point, ElementType::Line, ElementType::Triangle, ElementType::Quad,
-                             ElementType::Tetrahedron}) {
+    for (ElementType type :
+         {ElementType::Point, ElementType::Line, ElementType::Triangle, ElementType::Quad, ElementType::Tetrahedron}) {
         EXPECT_EQ(back.elements_of(type), mesh.elements_of(type)) << element_type_name(type);
         EXPECT_EQ(refs_of(back, type), refs_of(mesh, type)) << element_type_name(type);
     }

@@ -60,12 +60,14 @@ TEST(TetGenRead, Errors) {
     expect_input_error([] { io::read_tetgen("1 3 0 0\n2 0 0 0\n", "", "b.node"); }, "expected 0 or 1");
     expect_input_error([] { io::read_tetgen(kNode1, "1 4 0\n1 1 2 3 6\n", "c.node"); },
                        "c.ele:2: point index 6 out of range [1, 5]");
-    expect_input_error([] { io::read_tetgen(kNode1, "1 8 0\n", "d.node"); }, "unsupported number of nodes per element 8");
+    expect_input_error([] { io::read_tetgen(kNode1, "1 8 0\n", "d.node"); },
+                       "unsupported number of nodes per element 8");
     expect_input_error([] { io::read_tetgen(kNode1, "", "e.node"); }, "empty .ele file");
     expect_input_error([] { io::read_tetgen("1 3 0 0\n1 inf 0 0\n", "1 4 0\n", "f.node"); }, "not finite");
     expect_input_error([] { io::read_tetgen("2000000000 3 0 0\n1 0 0 0\n", "1 4 0\n", "g.node"); },
                        "more than the rest of the file holds");
-    expect_input_error([] { io::read_tetgen(kNode1, "2 4 0\n1 1 2 3 4\n2 2 3 4                \n", "h.node"); }, "unexpected end of file");
+    expect_input_error([] { io::read_tetgen(kNode1, "2 4 0\n1 1 2 3 4\n2 2 3 4                \n", "h.node"); },
+                       "unexpected end of file");
 }
 
 TEST(TetGenWrite, RoundTrip) {

@@ -81,8 +81,11 @@ inline void expect_same_blocks(const Mesh& a, const Mesh& b, bool refs, bool ent
 /// coordinates chosen so that short decimal printing would lose bits.
 inline Mesh sample_tet_mesh() {
     Mesh m;
-    m.points = {{0.0, 0.0, 0.0},         {1.0, 0.0, 0.0},     {0.0, 1.0, 0.0},
-                {0.0, 0.0, 1.0},         {0.1 + 0.2, 1.0 / 3.0, 2.0 / 3.0},
+    m.points = {{0.0, 0.0, 0.0},
+                {1.0, 0.0, 0.0},
+                {0.0, 1.0, 0.0},
+                {0.0, 0.0, 1.0},
+                {0.1 + 0.2, 1.0 / 3.0, 2.0 / 3.0},
                 {1e-300, -3.141592653589793, 6.02214076e23}};
     ElementBlock tets;
     tets.type = ElementType::Tetrahedron;
