@@ -30,10 +30,10 @@ struct FlatSpace {
     Param start() const { return Param{}; }
     Param extent() const { return extents; }
     Vec3 map(const Param& xi) const {
+        // Zero axis components add exactly 0, so axis-aligned spaces keep the other coordinates exact.
         Vec3 p = origin;
         for (int k = 0; k < D; ++k)
-            for (int c = 0; c < 3; ++c)
-                if (axes[k][c] != 0.0) p[c] += xi[k] * axes[k][c];  // exact zero axes keep coordinates exact
+            for (int c = 0; c < 3; ++c) p[c] += xi[k] * axes[k][c];
         return p;
     }
 };

@@ -48,6 +48,7 @@ public:
     }
 
     double current() { return at(current_); }
+    double exact(const Vec3& x) { return at(x); }
     void batch(const Vec3* xs, int count, double* out) {
         for (int i = 0; i < count; ++i) out[i] = at(xs[i]);
     }

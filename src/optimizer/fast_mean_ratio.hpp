@@ -7,8 +7,10 @@
 // and candidates are compared by a strictly increasing function of the mean
 // ratio with the same sign, so no roots are taken in the inner loop:
 //   tet: q^3 ~ 6V|6V| / (sum l^2)^3,   triangle: q ~ 2A / sum l^2.
-// Candidates of a level are evaluated as a structure-of-arrays batch with the
-// elements in the outer loop and the candidates in the inner, vectorisable loop.
+// Candidates of a level are screened in single precision as a structure-of-
+// arrays batch (elements in the outer loop, candidates in the inner,
+// vectorisable loop); the winner is verified in double before it is accepted,
+// so the guarantees (strict improvement, no inversion) hold in double.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -23,12 +25,16 @@ namespace dmo {
 template <ElementType Type>
 class FastMeanRatioEvaluator {
     static_assert(Type == ElementType::Tetrahedron || Type == ElementType::Triangle);
-    static constexpr double kQuadratic = Type == ElementType::Tetrahedron ? 3.0 : 2.0;
+    static constexpr float kQuadratic = Type == ElementType::Tetrahedron ? 3.0f : 2.0f;
+
+    struct Element {  // double-precision form, used to verify the screened winner
+        double alpha, nx, ny, nz, sx, sy, sz, k;
+    };
 
 public:
     void gather(const Topology& topology, const std::vector<Vec3>& points, std::int32_t v, const Vec3& normal) {
         origin_ = points[v];
-        alpha_.clear(), nx_.clear(), ny_.clear(), nz_.clear(), sx_.clear(), sy_.clear(), sz_.clear(), k_.clear();
+        elements_.clear();
         const int nodes = topology.nodes;
         for (std::int32_t e : topology.vertex_elements.row(v)) {
             const std::int32_t* el = &topology.elements[static_cast<std::size_t>(e) * nodes];
@@ -48,41 +54,59 @@ public:
                 push(dot(cross(a, b), normal), cross(b - a, normal), a + b, norm2(a) + norm2(b) + norm2(b - a));
             }
         }
+        build_screening_copy();
     }
 
-    /// Comparable quality at the stored position (y = 0).
+    /// Comparable quality at the stored position (y = 0), in double.
     double current() const {
         double q = std::numeric_limits<double>::infinity();
-        for (std::size_t e = 0; e < alpha_.size(); ++e) q = std::min(q, score(alpha_[e], k_[e]));
+        for (const Element& e : elements_) q = std::min(q, score(e.alpha, e.k));
         return q;
     }
 
+    /// Comparable quality at x, in double: verifies a screened candidate.
+    double exact(const Vec3& x) const {
+        const Vec3 y = x - origin_;
+        const double y2 = static_cast<double>(kQuadratic) * norm2(y);
+        double q = std::numeric_limits<double>::infinity();
+        for (const Element& e : elements_) {
+            const double measure = e.alpha - (y[0] * e.nx + y[1] * e.ny + y[2] * e.nz);
+            const double sum_l2 = y2 - 2.0 * (y[0] * e.sx + y[1] * e.sy + y[2] * e.sz) + e.k;
+            q = std::min(q, score(measure, sum_l2));
+        }
+        return q;
+    }
+
+    /// Screening scores of all candidates in single precision, in coordinates
+    /// relative to the vertex and scaled to the one-ring size (scale-free).
     void batch(const Vec3* xs, int count, double* out) {
         const auto n = static_cast<std::size_t>(count);
-        yx_.resize(n), yy_.resize(n), yz_.resize(n), y2_.resize(n);
+        yx_.resize(n), yy_.resize(n), yz_.resize(n), y2_.resize(n), q_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
-            yx_[i] = xs[i][0] - origin_[0];
-            yy_[i] = xs[i][1] - origin_[1];
-            yz_[i] = xs[i][2] - origin_[2];
+            yx_[i] = static_cast<float>((xs[i][0] - origin_[0]) * inv_scale_);
+            yy_[i] = static_cast<float>((xs[i][1] - origin_[1]) * inv_scale_);
+            yz_[i] = static_cast<float>((xs[i][2] - origin_[2]) * inv_scale_);
             y2_[i] = kQuadratic * (yx_[i] * yx_[i] + yy_[i] * yy_[i] + yz_[i] * yz_[i]);
-            out[i] = std::numeric_limits<double>::infinity();
+            q_[i] = std::numeric_limits<float>::infinity();
         }
-        const double* __restrict yx = yx_.data();
-        const double* __restrict yy = yy_.data();
-        const double* __restrict yz = yz_.data();
-        const double* __restrict y2 = y2_.data();
-        double* __restrict q = out;
-        for (std::size_t e = 0; e < alpha_.size(); ++e) {
-            const double al = alpha_[e], nx = nx_[e], ny = ny_[e], nz = nz_[e];
-            const double sx = 2 * sx_[e], sy = 2 * sy_[e], sz = 2 * sz_[e], k = k_[e];
+        const float* __restrict yx = yx_.data();
+        const float* __restrict yy = yy_.data();
+        const float* __restrict yz = yz_.data();
+        const float* __restrict y2 = y2_.data();
+        float* __restrict q = q_.data();
+        const std::size_t m = elements_.size();
+        for (std::size_t e = 0; e < m; ++e) {
+            const float al = f_[8 * e], nx = f_[8 * e + 1], ny = f_[8 * e + 2], nz = f_[8 * e + 3];
+            const float sx = f_[8 * e + 4], sy = f_[8 * e + 5], sz = f_[8 * e + 6], k = f_[8 * e + 7];
 #pragma omp simd
             for (std::size_t i = 0; i < n; ++i) {
-                const double measure = al - (yx[i] * nx + yy[i] * ny + yz[i] * nz);
-                const double sum_l2 = y2[i] - (yx[i] * sx + yy[i] * sy + yz[i] * sz) + k;
-                const double value = score(measure, sum_l2);
+                const float measure = al - (yx[i] * nx + yy[i] * ny + yz[i] * nz);
+                const float sum_l2 = y2[i] - (yx[i] * sx + yy[i] * sy + yz[i] * sz) + k;
+                const float value = score_f(measure, sum_l2);
                 q[i] = value < q[i] ? value : q[i];  // branch-free select keeps the loop vectorisable
             }
         }
+        for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(q[i]);
     }
 
     /// Mean ratio from a comparable score (for reporting and tests).
@@ -96,16 +120,45 @@ private:
             return measure / sum_l2;
         }
     }
+    static float score_f(float measure, float sum_l2) {
+        if constexpr (Type == ElementType::Tetrahedron) {
+            return measure * std::fabs(measure) / (sum_l2 * sum_l2 * sum_l2);
+        } else {
+            return measure / sum_l2;
+        }
+    }
     void push(double alpha, const Vec3& n, const Vec3& s, double k) {
-        alpha_.push_back(alpha);
-        nx_.push_back(n[0]), ny_.push_back(n[1]), nz_.push_back(n[2]);
-        sx_.push_back(s[0]), sy_.push_back(s[1]), sz_.push_back(s[2]);
-        k_.push_back(k);
+        elements_.push_back({alpha, n[0], n[1], n[2], s[0], s[1], s[2], k});
+    }
+    // Single-precision copy scaled by the one-ring size, so that values are
+    // O(1) whatever the mesh units (no float underflow of (sum l^2)^3).
+    void build_screening_copy() {
+        double largest = 0;
+        for (const Element& e : elements_) largest = std::max(largest, e.k);
+        const double scale = largest > 0 ? std::sqrt(largest) : 1.0;
+        inv_scale_ = 1.0 / scale;
+        const double s2 = inv_scale_ * inv_scale_;
+        const double measure_scale = Type == ElementType::Tetrahedron ? s2 * inv_scale_ : s2;
+        f_.resize(8 * elements_.size());
+        for (std::size_t i = 0; i < elements_.size(); ++i) {
+            const Element& e = elements_[i];
+            float* f = &f_[8 * i];
+            f[0] = static_cast<float>(e.alpha * measure_scale);
+            f[1] = static_cast<float>(e.nx * measure_scale * scale);
+            f[2] = static_cast<float>(e.ny * measure_scale * scale);
+            f[3] = static_cast<float>(e.nz * measure_scale * scale);
+            f[4] = static_cast<float>(2.0 * e.sx * inv_scale_);
+            f[5] = static_cast<float>(2.0 * e.sy * inv_scale_);
+            f[6] = static_cast<float>(2.0 * e.sz * inv_scale_);
+            f[7] = static_cast<float>(e.k * s2);
+        }
     }
 
     Vec3 origin_{};
-    std::vector<double> alpha_, nx_, ny_, nz_, sx_, sy_, sz_, k_;
-    std::vector<double> yx_, yy_, yz_, y2_;
+    double inv_scale_ = 1.0;
+    std::vector<Element> elements_;
+    std::vector<float> f_;
+    std::vector<float> yx_, yy_, yz_, y2_, q_;
 };
 
 template <>

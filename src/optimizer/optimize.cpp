@@ -198,16 +198,18 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     for (int sweep = 1; sweep <= options.max_iterations; ++sweep) {
         SweepRecord rec;
         rec.sweep = sweep;
-        for (const auto& group : colors) {
-            std::size_t updates = 0, moved = 0;
-            double max_move = 0;
+        std::size_t updates = 0, moved = 0;
+        double max_move = 0;
+        // One parallel region per sweep; the implicit barrier after each colour
+        // keeps colours apart (vertices of one colour never read each other).
 #pragma omp parallel num_threads(threads) reduction(+ : updates, moved) reduction(max : max_move)
-            {
-                GeneralEvaluator eval = prototype;
-                FastMeanRatioEvaluator<ElementType::Tetrahedron> fast_tet;
-                FastMeanRatioEvaluator<ElementType::Triangle> fast_tri;
-                SearchScratch scratch;
-#pragma omp for schedule(dynamic, 32)
+        {
+            GeneralEvaluator eval = prototype;
+            FastMeanRatioEvaluator<ElementType::Tetrahedron> fast_tet;
+            FastMeanRatioEvaluator<ElementType::Triangle> fast_tri;
+            SearchScratch scratch;
+            for (const auto& group : colors) {
+#pragma omp for schedule(dynamic, 64)
                 for (std::int64_t i = 0; i < static_cast<std::int64_t>(group.size()); ++i) {
                     const std::int32_t v = group[static_cast<std::size_t>(i)];
                     if (options.active_set && !active[v].load(std::memory_order_relaxed)) continue;
@@ -224,10 +226,10 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
                         if (movable[w]) active[w].store(1, std::memory_order_relaxed);
                 }
             }
-            rec.updates += updates;
-            rec.moved += moved;
-            rec.max_relative_move = std::max(rec.max_relative_move, max_move);
         }
+        rec.updates = updates;
+        rec.moved = moved;
+        rec.max_relative_move = max_move;
         q = qualities(c);
         std::tie(rec.min_quality, rec.mean_quality) = min_mean(q);
         report.vertex_updates += rec.updates;

@@ -4,8 +4,11 @@
 //
 // The evaluator provides
 //   double current() ;                                      quality at the vertex's stored position
-//   void batch(const Vec3* xs, int count, double* out) ;    vertex quality at each candidate
+//   void batch(const Vec3* xs, int count, double* out) ;    vertex quality at each candidate (may be screened
+//                                                           at lower precision)
+//   double exact(const Vec3& x) ;                          vertex quality at x at full precision
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "dmo/mesh.hpp"
@@ -65,23 +68,33 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
     std::vector<double>& unit = unit_offsets(p.n);
     int level = 0, recenters = 0;
     while (level <= p.depth) {
+        // Odometer over the grid indices (last axis fastest): no divisions per candidate.
+        std::array<int, D> digit{};
+        std::array<double, D> xi;
+        for (int k = 0; k < D; ++k) xi[k] = center[k] + half[k] * unit[0];
         for (int idx = 0; idx < count; ++idx) {
-            std::array<double, D> xi;
-            int rest = idx;
-            for (int k = D - 1; k >= 0; --k) {
-                xi[k] = center[k] + half[k] * unit[static_cast<std::size_t>(rest % p.n)];
-                rest /= p.n;
-            }
             scratch.positions[static_cast<std::size_t>(idx)] = space.map(xi);
+            for (int k = D - 1; k >= 0; --k) {
+                if (++digit[k] < p.n) {
+                    xi[k] = center[k] + half[k] * unit[static_cast<std::size_t>(digit[k])];
+                    break;
+                }
+                digit[k] = 0;
+                xi[k] = center[k] + half[k] * unit[0];
+            }
         }
         eval.batch(scratch.positions.data(), count, scratch.qualities.data());
         int best = 0;
         for (int idx = 1; idx < count; ++idx)  // strict '>' : ties go to the lowest index
             if (scratch.qualities[static_cast<std::size_t>(idx)] > scratch.qualities[static_cast<std::size_t>(best)])
                 best = idx;
-        if (scratch.qualities[static_cast<std::size_t>(best)] > result.quality) {
+        // The screened winner is accepted only if it strictly improves in full precision.
+        const double verified = scratch.qualities[static_cast<std::size_t>(best)] > -std::numeric_limits<double>::infinity()
+                                    ? eval.exact(scratch.positions[static_cast<std::size_t>(best)])
+                                    : result.quality;
+        if (verified > result.quality) {
             result.improved = true;
-            result.quality = scratch.qualities[static_cast<std::size_t>(best)];
+            result.quality = verified;
             result.position = scratch.positions[static_cast<std::size_t>(best)];
             bool border = false;
             int rest = best;

@@ -1,0 +1,130 @@
+#pragma once
+// A static 3D k-d tree over a subset of points for exact nearest-neighbour
+// queries with a filter. Built once; queries are const and thread-safe.
+// Deterministic: among members at the same distance the lowest index wins,
+// independently of the tree layout.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+#include "dmo/mesh.hpp"
+
+namespace dmo {
+
+class KdTree {
+public:
+    KdTree() = default;
+
+    /// Tree over `members` (indices into `points`); the positions are copied.
+    KdTree(const std::vector<Vec3>& points, std::vector<std::int32_t> members) : ids_(std::move(members)) {
+        std::sort(ids_.begin(), ids_.end());
+        if (ids_.empty()) return;
+        nodes_.reserve(4 * ids_.size() / kLeaf + 2);
+        nodes_.emplace_back();
+        build(points, 0, 0, static_cast<std::int32_t>(ids_.size()), 0);
+        pts_.reserve(ids_.size());
+        for (std::int32_t i : ids_) pts_.push_back(points[static_cast<std::size_t>(i)]);
+    }
+
+    bool empty() const { return ids_.empty(); }
+    std::size_t size() const { return ids_.size(); }
+
+    struct Hit {
+        std::int32_t index = -1;                                 ///< -1 when no member is accepted
+        double dist2 = std::numeric_limits<double>::infinity();  ///< squared distance
+    };
+
+    /// Nearest member `i` with keep(i) true.
+    template <class Keep>
+    Hit nearest(const Vec3& x, Keep&& keep) const {
+        Hit best;
+        if (nodes_.empty()) return best;
+        std::array<std::int32_t, 128> stack{};
+        int top = 0;
+        stack[top++] = 0;
+        while (top > 0) {
+            const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+            if (box_dist2(node, x) > best.dist2) continue;
+            if (node.left < 0) {
+                for (std::int32_t j = node.begin; j < node.end; ++j) {
+                    const Vec3& p = pts_[static_cast<std::size_t>(j)];
+                    const double d0 = p[0] - x[0], d1 = p[1] - x[1], d2 = p[2] - x[2];
+                    const double d = d0 * d0 + d1 * d1 + d2 * d2;
+                    const std::int32_t id = ids_[static_cast<std::size_t>(j)];
+                    if ((d < best.dist2 || (d == best.dist2 && id < best.index)) && keep(id)) best = {id, d};
+                }
+                continue;
+            }
+            // Visit the nearer child first (pushed last).
+            const std::int32_t near = x[node.axis] < node.split ? node.left : node.left + 1;
+            const std::int32_t far = near == node.left ? node.left + 1 : node.left;
+            stack[top++] = far;
+            stack[top++] = near;
+        }
+        return best;
+    }
+    Hit nearest(const Vec3& x) const {
+        return nearest(x, [](std::int32_t) { return true; });
+    }
+
+private:
+    static constexpr std::int32_t kLeaf = 8;
+    struct Node {
+        Vec3 lo{}, hi{};
+        double split = 0;
+        std::int32_t begin = 0, end = 0;
+        std::int32_t left = -1;  ///< children at left and left + 1; -1 for a leaf
+        int axis = 0;
+    };
+
+    static double box_dist2(const Node& n, const Vec3& x) {
+        double d = 0;
+        for (int c = 0; c < 3; ++c) {
+            const double e = std::max({n.lo[c] - x[c], 0.0, x[c] - n.hi[c]});
+            d += e * e;
+        }
+        return d;
+    }
+
+    // Fills node `slot` for ids_[begin, end). The median split orders ties by
+    // index, so the layout depends only on the input.
+    void build(const std::vector<Vec3>& points, std::int32_t slot, std::int32_t begin, std::int32_t end, int depth) {
+        Node n;
+        n.begin = begin;
+        n.end = end;
+        n.lo = n.hi = points[static_cast<std::size_t>(ids_[static_cast<std::size_t>(begin)])];
+        for (std::int32_t j = begin; j < end; ++j) {
+            const Vec3& p = points[static_cast<std::size_t>(ids_[static_cast<std::size_t>(j)])];
+            for (int c = 0; c < 3; ++c) n.lo[c] = std::min(n.lo[c], p[c]), n.hi[c] = std::max(n.hi[c], p[c]);
+        }
+        if (end - begin > kLeaf && depth < 60) {
+            int axis = 0;
+            for (int c = 1; c < 3; ++c)
+                if (n.hi[c] - n.lo[c] > n.hi[axis] - n.lo[axis]) axis = c;
+            const std::int32_t mid = begin + (end - begin) / 2;
+            auto less = [&](std::int32_t a, std::int32_t b) {
+                const double pa = points[static_cast<std::size_t>(a)][axis], pb = points[static_cast<std::size_t>(b)][axis];
+                return pa < pb || (pa == pb && a < b);
+            };
+            std::nth_element(ids_.begin() + begin, ids_.begin() + mid, ids_.begin() + end, less);
+            n.axis = axis;
+            n.split = points[static_cast<std::size_t>(ids_[static_cast<std::size_t>(mid)])][axis];
+            n.left = static_cast<std::int32_t>(nodes_.size());  // children are adjacent
+            nodes_.emplace_back();
+            nodes_.emplace_back();
+            build(points, n.left, begin, mid, depth + 1);
+            build(points, n.left + 1, mid, end, depth + 1);
+        }
+        nodes_[static_cast<std::size_t>(slot)] = n;
+    }
+
+    std::vector<std::int32_t> ids_;  ///< member indices, in tree order
+    std::vector<Vec3> pts_;          ///< member positions, in tree order
+    std::vector<Node> nodes_;
+};
+
+}  // namespace dmo

@@ -1,0 +1,104 @@
+// The fast mean-ratio path (algebraic form, single-precision screening) must
+// choose the same candidates as the general path, except where the two
+// candidates' qualities differ by less than the screening precision.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dmo/io.hpp"
+#include "dmo/optimize.hpp"
+#include "dmo/quality.hpp"
+#include "mesh/topology.hpp"
+#include "optimizer/candidate_spaces.hpp"
+#include "optimizer/evaluators.hpp"
+#include "optimizer/fast_mean_ratio.hpp"
+#include "optimizer/vertex_search.hpp"
+#include "support/test_meshes.hpp"
+
+namespace dmo {
+namespace {
+
+template <int D>
+FlatSpace<D> space_at(const Topology& t, const std::vector<Vec3>& p, std::int32_t v, const std::array<Vec3, D>& axes) {
+    FlatSpace<D> s;
+    s.origin = p[v];
+    s.axes = axes;
+    for (std::int32_t w : t.vertex_neighbors.row(v))
+        for (int k = 0; k < D; ++k) s.extents[k] = std::max(s.extents[k], std::abs(dot(p[w] - p[v], axes[k])));
+    return s;
+}
+
+struct Agreement {
+    std::size_t vertices = 0, differing = 0;
+    double worst_gap = 0;  ///< largest quality difference between the two choices
+};
+
+template <ElementType Type, int D>
+Agreement compare_paths(const Mesh& mesh, const std::array<Vec3, D>& axes, const Vec3& normal) {
+    std::vector<std::int32_t> cells = mesh.elements_of(Type);
+    const MeshFrame frame = detect_frame(mesh);
+    if (frame.mirrored)
+        for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) std::swap(cells[e + 1], cells[e + 2]);
+    const Topology t = build_topology(Type, cells, mesh.points.size());
+    GeneralEvaluator general(Type, Metric::MeanRatio, nullptr);
+    FastMeanRatioEvaluator<Type> fast;
+    SearchScratch scratch;
+    const SearchParams params;  // the defaults: n = 8, depth 3
+    Agreement a;
+    for (std::int32_t v = 0; v < static_cast<std::int32_t>(mesh.points.size()); ++v) {
+        if (t.on_boundary[v] || t.vertex_elements.row(v).empty()) continue;
+        const FlatSpace<D> space = space_at<D>(t, mesh.points, v, axes);
+        general.gather(t, mesh.points, v, normal);
+        fast.gather(t, mesh.points, v, normal);
+        const auto rg = search_vertex(space, general, params, scratch);
+        const auto rf = search_vertex(space, fast, params, scratch);
+        ++a.vertices;
+        const Vec3 pg = rg.improved ? rg.position : mesh.points[v];
+        const Vec3 pf = rf.improved ? rf.position : mesh.points[v];
+        if (pg == pf) continue;
+        ++a.differing;
+        a.worst_gap = std::max(a.worst_gap, std::abs(general.exact(pg) - general.exact(pf)));
+    }
+    return a;
+}
+
+TEST(FastPath, TetChoicesMatchGeneralPath) {
+    Mesh mesh = read_mesh(std::string(DMO_REPO_DATA) + "/cube_tet.msh");
+    const Agreement a = compare_paths<ElementType::Tetrahedron, 3>(
+        mesh, {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}, Vec3{0, 0, 0});
+    EXPECT_GT(a.vertices, 1000u);
+    // Near-ties can resolve differently under single-precision screening; they
+    // must be rare and the qualities of the two choices practically equal.
+    EXPECT_LE(a.differing, a.vertices / 50) << a.differing << " of " << a.vertices;
+    EXPECT_LT(a.worst_gap, 1e-4);
+    std::printf("tets: %zu of %zu vertices chose differently, worst quality gap %.3g\n", a.differing, a.vertices,
+                a.worst_gap);
+}
+
+TEST(FastPath, PlanarTriangleChoicesMatchGeneralPath) {
+    Mesh mesh = read_mesh(std::string(DMO_REPO_DATA) + "/annulus_jittered.off");
+    const Agreement a =
+        compare_paths<ElementType::Triangle, 2>(mesh, {Vec3{1, 0, 0}, Vec3{0, 1, 0}}, Vec3{0, 0, 1});
+    EXPECT_GT(a.vertices, 4000u);
+    EXPECT_LE(a.differing, a.vertices / 50) << a.differing << " of " << a.vertices;
+    EXPECT_LT(a.worst_gap, 1e-4);
+    std::printf("triangles: %zu of %zu vertices chose differently, worst quality gap %.3g\n", a.differing,
+                a.vertices, a.worst_gap);
+}
+
+TEST(FastPath, SameResultOnWholeRunWithinScreeningPrecision) {
+    Mesh a = test::jittered_tet_cube(6, 0.35);
+    Mesh b = a;
+    OptimizeOptions o;
+    o.boundary = BoundaryMode::Fixed;
+    o.max_iterations = 5;
+    o.fast_path = true;
+    optimize(a, o);
+    o.fast_path = false;
+    optimize(b, o);
+    const auto qa = element_qualities(a, Metric::MeanRatio), qb = element_qualities(b, Metric::MeanRatio);
+    EXPECT_NEAR(*std::min_element(qa.begin(), qa.end()), *std::min_element(qb.begin(), qb.end()), 1e-3);
+}
+
+}  // namespace
+}  // namespace dmo
