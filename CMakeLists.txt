@@ -20,9 +20,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(dmo_warnings INTERFACE)
 target_compile_options(dmo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # GCC 12 reports false -Wrestrict / -Warray-bounds positives inside libstdc++ (std::string
-# concatenation, std::sort) at -O2 and above (GCC bugs 105329, 107852).
+# concatenation, std::sort) and -Wmaybe-uninitialized inside Eigen's AVX-512 kernels at -O2
+# and above (GCC bugs 105329, 107852).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(dmo_warnings INTERFACE -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow)
+  target_compile_options(dmo_warnings INTERFACE -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow -Wno-maybe-uninitialized)
 endif()
 if(DMO_WARNINGS_AS_ERRORS)
   target_compile_options(dmo_warnings INTERFACE -Werror)

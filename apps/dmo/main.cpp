@@ -18,6 +18,7 @@
 #include "dmo/io.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
+#include "dmo/surface.hpp"
 #include "report_json.hpp"
 
 namespace {
@@ -83,7 +84,7 @@ std::function<void(int, double, double)> progress_line(bool enabled) {
 
 struct OptimizeArgs {
     IoArgs io;
-    std::string boundary, metric = "mean_ratio", report;
+    std::string boundary, metric = "mean_ratio", report, surface;
     int iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 5, max_recenters = 4;
     double tolerance = 1e-4, feature_angle = 40.0;
     bool quiet = false;
@@ -111,6 +112,7 @@ int run_optimize(const OptimizeArgs& a) {
         o.boundary = a.boundary == "fixed" ? dmo::BoundaryMode::Fixed : dmo::BoundaryMode::Slide;
     else
         throw dmo::OptionError("--boundary must be 'fixed' or 'slide' (got '" + a.boundary + "')");
+    if (!a.surface.empty()) o.surface = std::make_shared<dmo::GivenSurface>(dmo::GivenSurface::parse(a.surface));
     o.progress = progress_line(!a.quiet);
 
     const std::vector<double> q_before = dmo::element_qualities(mesh, frame, o.metric);
@@ -235,6 +237,9 @@ int main(int argc, char** argv) {
     optimize->add_option("--feature-angle", opt.feature_angle,
                          "Angle in degrees between adjacent boundary segment or face normals above which an edge "
                          "is a feature and a boundary vertex a corner (default 40)");
+    optimize->add_option("--surface", opt.surface,
+                         "Exact surface of a surface mesh: plane:px,py,pz,nx,ny,nz | sphere:cx,cy,cz,r | "
+                         "cylinder:px,py,pz,ax,ay,az,r");
     optimize->add_option("--threads", opt.threads, "Worker threads (default 0 = all cores)");
     optimize->add_option("--format", opt.io.format, "Input format (default: from the extension and content)");
     add_output_options(optimize, opt.io);

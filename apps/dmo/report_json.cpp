@@ -27,6 +27,7 @@ nlohmann::json to_json(const OptimizeOptions& o) {
             {"stall_sweeps", o.stall_sweeps},
             {"boundary", o.boundary == BoundaryMode::Slide ? "slide" : "fixed"},
             {"feature_angle", o.feature_angle},
+            {"surface", o.surface ? o.surface->description : "estimated"},
             {"threads", o.threads},
             {"active_set", o.active_set},
             {"fast_path", o.fast_path}};

@@ -11,6 +11,9 @@
 
 #include "dmo/metrics.hpp"
 #include "dmo/mesh.hpp"
+#include "dmo/surface.hpp"
+
+#include <memory>
 
 namespace dmo {
 
@@ -33,6 +36,9 @@ struct OptimizeOptions {
     double tolerance = 1e-4;
     int stall_sweeps = 5;
     BoundaryMode boundary = BoundaryMode::Slide;
+    /// Surface meshes: the exact surface the vertices must stay on. Without it the
+    /// surface is estimated from the input mesh.
+    std::shared_ptr<const GivenSurface> surface;
     double feature_angle = 40.0;        ///< degrees; boundary turns above it are corners (fixed)
     int threads = 0;                    ///< worker threads; 0 = all hardware threads
     bool fast_path = true;              ///< algebraic mean-ratio kernels (tets, planar triangles); false = general path

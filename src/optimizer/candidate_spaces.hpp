@@ -13,6 +13,7 @@
 
 #include "dmo/mesh.hpp"
 #include "mesh/vec.hpp"
+#include "dmo/surface.hpp"
 #include "optimizer/boundary_curves.hpp"
 
 namespace dmo {
@@ -49,6 +50,21 @@ struct CurveSpace {
     Param start() const { return {s}; }
     Param extent() const { return {reach}; }
     Vec3 map(const Param& xi) const { return curve->at(xi[0]); }
+};
+
+/// The tangent plane of a vertex on a given surface, mapped onto the surface
+/// by its projector: candidates are generated on the surface itself.
+struct GivenSurfaceSpace {
+    static constexpr int dims = 2;
+    using Param = std::array<double, 2>;
+    const GivenSurface* surface = nullptr;
+    Vec3 origin{};
+    std::array<Vec3, 2> axes{};
+    Param extents{};
+
+    Param start() const { return Param{}; }
+    Param extent() const { return extents; }
+    Vec3 map(const Param& xi) const { return surface->project(origin + xi[0] * axes[0] + xi[1] * axes[1]); }
 };
 
 }  // namespace dmo

@@ -74,6 +74,18 @@ FlatSpace<D> flat_space(const Context& c, std::int32_t v, const std::array<Vec3,
     return space;
 }
 
+GivenSurfaceSpace given_surface_space(const Context& c, std::int32_t v) {
+    GivenSurfaceSpace space;
+    space.surface = c.options.surface.get();
+    space.origin = c.mesh.points[v];
+    space.axes = plane_axes(c.options.surface->normal(space.origin));
+    for (std::int32_t w : c.topology.vertex_neighbors.row(v)) {
+        const Vec3 d = c.mesh.points[w] - space.origin;
+        for (int k = 0; k < 2; ++k) space.extents[k] = std::max(space.extents[k], std::abs(dot(d, space.axes[k])));
+    }
+    return space;
+}
+
 CurveSpace curve_space(Context& c, std::int32_t v) {
     const CurvePosition& pos = c.roles.curves.position[v];
     CurveSpace space;
@@ -87,8 +99,16 @@ CurveSpace curve_space(Context& c, std::int32_t v) {
 // Optimises one vertex; returns its move relative to its local edge length (0 if it stayed).
 template <class Evaluator>
 double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch& scratch) {
-    eval.gather(c.topology, c.mesh.points, v, c.frame.normal);
     const Vec3 before = c.mesh.points[v];
+    if (c.roles.role[v] == VertexRole::Surface) {
+        // Folding is measured against the surface normal at the vertex itself.
+        eval.gather(c.topology, c.mesh.points, v, c.options.surface->normal(before));
+        const auto r = search_vertex(given_surface_space(c, v), eval, c.search, scratch);
+        if (!r.improved) return 0.0;
+        c.mesh.points[v] = r.position;
+        return norm(c.mesh.points[v] - before) / c.local_length[v];
+    }
+    eval.gather(c.topology, c.mesh.points, v, c.frame.normal);
     if (c.roles.role[v] == VertexRole::Curve) {
         const auto r = search_vertex(curve_space(c, v), eval, c.search, scratch);
         if (!r.improved) return 0.0;
@@ -107,6 +127,15 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
     return norm(c.mesh.points[v] - before) / c.local_length[v];
 }
 
+// Normal that 2D element orientation is measured against: the plane's, or the
+// given surface's at the element centroid (so folds show as negative quality).
+Vec3 reference_normal(const Context& c, std::span<const Vec3> p) {
+    if (c.frame.planar || c.topology.type == ElementType::Tetrahedron || !c.options.surface) return c.frame.normal;
+    Vec3 centroid{0, 0, 0};
+    for (const Vec3& x : p) centroid = centroid + (1.0 / static_cast<double>(p.size())) * x;
+    return c.options.surface->normal(c.options.surface->project(centroid));
+}
+
 std::vector<double> qualities(const Context& c) {
     const std::size_t m = c.topology.element_count();
     std::vector<double> q(m);
@@ -117,8 +146,9 @@ std::vector<double> qualities(const Context& c) {
         Vec3 p[4];
         for (int j = 0; j < k; ++j) p[j] = c.mesh.points[c.topology.elements[static_cast<std::size_t>(e) * k + j]];
         const std::span<const Vec3> view(p, static_cast<std::size_t>(k));
+        const Vec3 n = reference_normal(c, view);
         q[static_cast<std::size_t>(e)] =
-            user ? (*user)(c.topology.type, view, c.frame.normal) : element_quality(c.options.metric, c.topology.type, view, c.frame.normal);
+            user ? (*user)(c.topology.type, view, n) : element_quality(c.options.metric, c.topology.type, view, n);
     }
     return q;
 }
@@ -145,9 +175,9 @@ void check_mesh(const Mesh& mesh, const MeshFrame& frame, const OptimizeOptions&
     if (frame.type == ElementType::Tetrahedron && o.boundary == BoundaryMode::Slide)
         throw OptionError("--boundary slide is not available for tetrahedral meshes yet (boundary surface "
                           "estimation is not implemented); use --boundary fixed");
-    if (frame.type != ElementType::Tetrahedron && !frame.planar)
+    if (frame.type != ElementType::Tetrahedron && !frame.planar && !o.surface)
         throw InputError(std::string("the ") + element_type_name(frame.type) +
-                         " mesh is not planar: optimisation on curved surfaces is not implemented yet");
+                         " mesh is not planar: give its surface (--surface); surface estimation is not implemented yet");
     (void)mesh;
 }
 

@@ -45,7 +45,7 @@ void mark_constraints(const Mesh& mesh, const Topology& topology, std::vector<st
 // Boundary neighbours of each vertex on a 2D mesh (from the boundary edges).
 std::vector<std::vector<std::int32_t>> boundary_neighbors(const Topology& topology, std::size_t n) {
     std::vector<std::vector<std::int32_t>> adj(n);
-    if (topological_dimension(topology.type) != 2) return adj;
+    if (n == 0 || topological_dimension(topology.type) != 2) return adj;
     for (std::size_t i = 0; i + 1 < topology.boundary_facets.size(); i += 2) {
         adj[topology.boundary_facets[i]].push_back(topology.boundary_facets[i + 1]);
         adj[topology.boundary_facets[i + 1]].push_back(topology.boundary_facets[i]);
@@ -96,6 +96,7 @@ VertexRoles assign_roles(const Mesh& mesh, const Topology& topology, const MeshF
             continue;
         }
         if (!topology.on_boundary[v]) {
+            if (topological_dimension(topology.type) == 2 && !frame.planar) r = VertexRole::Surface;
             ++roles.counts.interior;
             continue;
         }

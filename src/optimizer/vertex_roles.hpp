@@ -12,7 +12,7 @@
 
 namespace dmo {
 
-enum class VertexRole : std::uint8_t { Interior, Curve, Fixed };
+enum class VertexRole : std::uint8_t { Interior, Curve, Surface, Fixed };
 
 struct VertexRoles {
     std::vector<VertexRole> role;

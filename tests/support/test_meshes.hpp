@@ -2,6 +2,8 @@
 // Small generated meshes for optimizer tests: structured grids whose interior
 // vertices are jittered by a fraction of the spacing (without inverting).
 #include <cstdint>
+#include <cmath>
+#include <map>
 #include <random>
 
 #include "dmo/mesh.hpp"
@@ -77,6 +79,49 @@ inline Mesh jittered_square(int n, double jitter, bool quads, unsigned seed = 1)
             }
         }
     m.blocks.push_back(std::move(block));
+    return m;
+}
+
+/// Icosphere of radius 1 (subdivided `levels` times), vertices jittered along
+/// the sphere by up to `jitter` times the edge length and projected back.
+inline Mesh jittered_icosphere(int levels, double jitter, unsigned seed = 1) {
+    const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+    std::vector<Vec3> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<std::int32_t> f = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8,
+                                   3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+    auto unit = [](Vec3 v) {
+        const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        return Vec3{v[0] / l, v[1] / l, v[2] / l};
+    };
+    for (auto& v : p) v = unit(v);
+    for (int level = 0; level < levels; ++level) {
+        std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> mid;
+        auto midpoint = [&](std::int32_t a, std::int32_t b) {
+            const auto key = std::minmax(a, b);
+            auto it = mid.find(key);
+            if (it != mid.end()) return it->second;
+            p.push_back(unit({p[a][0] + p[b][0], p[a][1] + p[b][1], p[a][2] + p[b][2]}));
+            return mid[key] = static_cast<std::int32_t>(p.size() - 1);
+        };
+        std::vector<std::int32_t> g;
+        for (std::size_t i = 0; i < f.size(); i += 3) {
+            const std::int32_t a = f[i], b = f[i + 1], c = f[i + 2];
+            const std::int32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+            g.insert(g.end(), {a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca});
+        }
+        f = std::move(g);
+    }
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double h = 1.1 / std::pow(2.0, levels);
+    for (auto& v : p) v = unit({v[0] + jitter * h * u(rng), v[1] + jitter * h * u(rng), v[2] + jitter * h * u(rng)});
+    Mesh m;
+    m.points = p;
+    ElementBlock b;
+    b.type = ElementType::Triangle;
+    b.nodes = f;
+    m.blocks.push_back(b);
     return m;
 }
 

@@ -1,0 +1,81 @@
+#include "surface/patch_fit.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "mesh/vec.hpp"
+
+namespace dmo {
+
+Frame make_frame(const Vec3& origin, const Vec3& normal) {
+    Frame f;
+    f.origin = origin;
+    f.normal = normal;
+    int axis = 0;
+    for (int c = 1; c < 3; ++c)
+        if (std::abs(normal[c]) < std::abs(normal[axis])) axis = c;
+    Vec3 e{0, 0, 0};
+    e[axis] = 1;
+    f.t1 = normalized(e - dot(e, normal) * normal);
+    f.t2 = cross(normal, f.t1);
+    return f;
+}
+
+namespace {
+
+// Scaled local coordinates (u, v, w) / h of a sample.
+Vec3 local(const Frame& f, double inv_h, const Vec3& p) {
+    const Vec3 d = p - f.origin;
+    return {inv_h * dot(d, f.t1), inv_h * dot(d, f.t2), inv_h * dot(d, f.normal)};
+}
+
+template <int N>
+double condition_of(const Eigen::Matrix<double, N, N>& m) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(m, Eigen::EigenvaluesOnly);
+    const double hi = eig.eigenvalues()(N - 1), lo = eig.eigenvalues()(0);
+    return hi > 0 ? std::max(lo, 0.0) / hi : 0.0;
+}
+
+}  // namespace
+
+QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSample> samples) {
+    const double inv_h = 1.0 / h;
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d r = Eigen::Vector3d::Zero();
+    for (const FitSample& s : samples) {
+        const Vec3 l = local(frame, inv_h, s.point);
+        const Eigen::Vector3d row(l[0] * l[0], l[0] * l[1], l[1] * l[1]);
+        m.noalias() += s.weight * row * row.transpose();
+        r.noalias() += s.weight * l[2] * row;
+    }
+    QuadraticFit fit;
+    const double top = m.trace();
+    if (!(top > 0)) return fit;
+    fit.condition = condition_of<3>(m);
+    m += 1e-10 * top * Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d x = m.ldlt().solve(r);
+    // W = A U^2 + ... with U = u/h, W = w/h  =>  a = A / h.
+    for (int i = 0; i < 3; ++i) fit.coeffs[static_cast<std::size_t>(i)] = std::isfinite(x(i)) ? x(i) * inv_h : 0.0;
+    return fit;
+}
+
+Vec3 jet_normal(const Frame& frame, double h, std::span<const FitSample> samples) {
+    if (samples.size() < 6) return frame.normal;
+    const double inv_h = 1.0 / h;
+    Eigen::Matrix<double, 5, 5> m = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Matrix<double, 5, 1> r = Eigen::Matrix<double, 5, 1>::Zero();
+    for (const FitSample& s : samples) {
+        const Vec3 l = local(frame, inv_h, s.point);
+        Eigen::Matrix<double, 5, 1> row;
+        row << l[0], l[1], l[0] * l[0], l[0] * l[1], l[1] * l[1];
+        m.noalias() += s.weight * row * row.transpose();
+        r.noalias() += s.weight * l[2] * row;
+    }
+    if (!(m.trace() > 0) || condition_of<5>(m) < 1e-6) return frame.normal;
+    const Eigen::Matrix<double, 5, 1> x = m.ldlt().solve(r);
+    const double d = x(0), e = x(1);  // dw/du, dw/dv (scale-free)
+    if (!std::isfinite(d) || !std::isfinite(e) || d * d + e * e > 1.0) return frame.normal;
+    return normalized(frame.normal - d * frame.t1 - e * frame.t2);
+}
+
+}  // namespace dmo

@@ -1,0 +1,564 @@
+// SurfaceModel: frames, patches, blending (eq. 13), feature curves and the
+// nearest-original-vertex search. The combinatorial construction steps are in
+// surface_features.cpp.
+#include "surface/surface_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "dmo/error.hpp"
+#include "mesh/vec.hpp"
+#include "surface/patch_fit.hpp"
+
+namespace dmo {
+namespace {
+
+constexpr double kBlendEps = 1e-20;      // eq. 13's epsilon, relative to h_k^2
+constexpr double kTwoRingWeight = 0.25;  // weight of two-ring samples in fits
+constexpr double kPoorCondition = 1e-3;  // quadratic fits below this add the two-ring
+constexpr int kCurveSearchSegments = 32;
+
+void validate_input(const std::vector<Vec3>& points, const std::vector<std::int32_t>& triangles,
+                    const std::vector<std::int32_t>& user_edges) {
+    if (triangles.size() % 3 != 0) throw InputError("surface model: triangle index count is not a multiple of 3");
+    for (std::size_t i = 0; i < points.size(); ++i)
+        for (double c : points[i])
+            if (!std::isfinite(c)) throw InputError("surface model: vertex " + std::to_string(i) + " has a non-finite coordinate");
+    const auto n = static_cast<std::int64_t>(points.size());
+    for (std::size_t i = 0; i < triangles.size(); ++i)
+        if (triangles[i] < 0 || triangles[i] >= n)
+            throw InputError("surface model: triangle " + std::to_string(i / 3) + " has vertex index " +
+                             std::to_string(triangles[i]) + " out of range");
+    if (user_edges.size() % 2 != 0) throw InputError("surface model: user feature edge list has an odd length");
+    for (std::int32_t v : user_edges)
+        if (v < 0 || v >= n) throw InputError("surface model: user feature edge vertex " + std::to_string(v) + " out of range");
+}
+
+double cross2(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+
+}  // namespace
+
+SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> triangles, const SurfaceModelOptions& options,
+                           std::vector<std::int32_t> user_feature_edges, std::vector<std::int32_t> user_corners)
+    : points_(std::move(points)), triangles_(std::move(triangles)) {
+    validate_input(points_, triangles_, user_feature_edges);
+    const std::size_t n = points_.size(), faces = triangles_.size() / 3;
+    degenerate_.assign(faces, 0);
+    for (std::size_t f = 0; f < faces; ++f) {
+        const std::int32_t* t = &triangles_[3 * f];
+        degenerate_[f] = static_cast<std::uint8_t>(t[0] == t[1] || t[1] == t[2] || t[0] == t[2]);
+        counts_.degenerate_faces += degenerate_[f];
+    }
+    // Vertex -> faces (ascending) and one-rings (ascending).
+    vertex_faces_.offsets.assign(n + 1, 0);
+    for (std::size_t f = 0; f < faces; ++f)
+        if (!degenerate_[f])
+            for (int i = 0; i < 3; ++i) ++vertex_faces_.offsets[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)]) + 1];
+    for (std::size_t v = 0; v < n; ++v) vertex_faces_.offsets[v + 1] += vertex_faces_.offsets[v];
+    vertex_faces_.items.resize(static_cast<std::size_t>(vertex_faces_.offsets[n]));
+    {
+        std::vector<std::int32_t> fill(vertex_faces_.offsets.begin(), vertex_faces_.offsets.end() - 1);
+        for (std::size_t f = 0; f < faces; ++f)
+            if (!degenerate_[f])
+                for (int i = 0; i < 3; ++i)
+                    vertex_faces_.items[static_cast<std::size_t>(fill[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)])]++)] =
+                        static_cast<std::int32_t>(f);
+    }
+    std::vector<std::int32_t> ring;
+    for (std::size_t v = 0; v < n; ++v) {
+        ring.clear();
+        for (std::int32_t f : vertex_faces_.row(v))
+            for (int i = 0; i < 3; ++i) {
+                const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
+                if (w != static_cast<std::int32_t>(v)) ring.push_back(w);
+            }
+        std::sort(ring.begin(), ring.end());
+        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+        vertex_neighbors_.items.insert(vertex_neighbors_.items.end(), ring.begin(), ring.end());
+        vertex_neighbors_.offsets.push_back(static_cast<std::int32_t>(vertex_neighbors_.items.size()));
+    }
+
+    build_edges();
+    orient_faces();
+    face_unit_.assign(faces, Vec3{0, 0, 0});
+    for (std::size_t f = 0; f < faces; ++f) {
+        if (degenerate_[f]) continue;
+        const Vec3 &a = points_[static_cast<std::size_t>(oriented_[3 * f])], &b = points_[static_cast<std::size_t>(oriented_[3 * f + 1])],
+                   &c = points_[static_cast<std::size_t>(oriented_[3 * f + 2])];
+        face_unit_[f] = normalized(cross(b - a, c - a));
+    }
+    detect_features(options, user_feature_edges);
+    build_sectors();
+    classify_vertices(options, user_corners);
+    build_feature_lines();
+
+    // Scales: mean and max one-ring distance; a global mean for isolated vertices.
+    scale_.assign(n, 0.0);
+    reach_.assign(n, 0.0);
+    double total = 0;
+    std::size_t count = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+        const auto r = vertex_neighbors_.row(v);
+        for (std::int32_t w : r) {
+            const double d = norm(points_[static_cast<std::size_t>(w)] - points_[v]);
+            scale_[v] += d;
+            reach_[v] = std::max(reach_[v], d);
+        }
+        total += scale_[v];
+        count += r.size();
+        if (!r.empty()) scale_[v] /= static_cast<double>(r.size());
+    }
+    const double global = count > 0 && total > 0 ? total / static_cast<double>(count) : 1.0;
+    for (double& h : scale_)
+        if (!(h > 0)) h = global;
+
+    build_frames_and_patches(options);
+    build_blend_sets();
+    build_search();
+}
+
+// ---------------------------------------------------------------------------
+// Frames and patches
+
+namespace {
+
+// Position of k in oriented triangle t and the two following vertices (a, b).
+void corner_of(const std::int32_t* t, std::int32_t k, std::int32_t& a, std::int32_t& b) {
+    const int i = t[0] == k ? 0 : t[1] == k ? 1 : 2;
+    a = t[(i + 1) % 3];
+    b = t[(i + 2) % 3];
+}
+
+}  // namespace
+
+void SurfaceModel::build_frames_and_patches(const SurfaceModelOptions& options) {
+    const std::size_t n = points_.size();
+    frame_.assign(n, Frame{});
+    patch_begin_.assign(1, 0);
+    patches_.clear();
+    std::vector<std::int32_t> faces, ring, ring2;
+    std::vector<FitSample> one, all;
+
+    // Angle-weighted normal of a fan (Thuermer-Wuethrich), with fallbacks for fans that cancel.
+    auto fan_normal = [&](std::size_t k, const std::vector<std::int32_t>& fan) {
+        Vec3 angle_sum{0, 0, 0}, area_sum{0, 0, 0}, first{0, 0, 0};
+        double angles = 0;
+        for (std::int32_t f : fan) {
+            std::int32_t a, b;
+            corner_of(&oriented_[3 * static_cast<std::size_t>(f)], static_cast<std::int32_t>(k), a, b);
+            const Vec3 ea = points_[static_cast<std::size_t>(a)] - points_[k], eb = points_[static_cast<std::size_t>(b)] - points_[k];
+            const Vec3 c = cross(ea, eb);
+            const double angle = std::atan2(norm(c), dot(ea, eb));
+            const Vec3& nf = face_unit_[static_cast<std::size_t>(f)];
+            angle_sum = angle_sum + angle * nf;
+            area_sum = area_sum + c;
+            angles += angle;
+            if (norm2(first) == 0) first = nf;
+        }
+        if (norm(angle_sum) > 1e-12 * angles) return normalized(angle_sum);
+        if (norm2(area_sum) > 0) return normalized(area_sum);
+        return norm2(first) > 0 ? first : Vec3{0, 0, 1};
+    };
+
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto row = vertex_faces_.row(k);
+        const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
+        const double h = scale_[k];
+        const bool smooth = kind_[k] == SurfaceVertexKind::Smooth;
+        for (std::int32_t s = 0; s < sector_count_[k]; ++s) {
+            faces.clear();
+            ring.clear();
+            ring2.clear();
+            for (std::size_t i = 0; i < row.size(); ++i)
+                if (slot_sector_[base + i] == s) faces.push_back(row[i]);
+            for (std::int32_t f : faces) {
+                std::int32_t a, b;
+                corner_of(&oriented_[3 * static_cast<std::size_t>(f)], static_cast<std::int32_t>(k), a, b);
+                ring.push_back(a);
+                ring.push_back(b);
+                // Two-ring: across the outer edge, unless that edge is a feature.
+                const std::int32_t e = edge_index_of(a, b);
+                if (e < 0 || edge_feature_[static_cast<std::size_t>(e)]) continue;
+                for (std::int32_t g : edge_faces_.row(static_cast<std::size_t>(e)))
+                    if (g != f)
+                        for (int j = 0; j < 3; ++j) ring2.push_back(oriented_[3 * static_cast<std::size_t>(g) + static_cast<std::size_t>(j)]);
+            }
+            std::sort(ring.begin(), ring.end());
+            ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+            std::sort(ring2.begin(), ring2.end());
+            ring2.erase(std::unique(ring2.begin(), ring2.end()), ring2.end());
+            one.clear();
+            for (std::int32_t v : ring) one.push_back({points_[static_cast<std::size_t>(v)], 1.0});
+            all = one;
+            for (std::int32_t v : ring2)
+                if (v != static_cast<std::int32_t>(k) && !std::binary_search(ring.begin(), ring.end(), v))
+                    all.push_back({points_[static_cast<std::size_t>(v)], kTwoRingWeight});
+
+            Patch p;
+            p.vertex = static_cast<std::int32_t>(k);
+            p.frame = make_frame(points_[k], fan_normal(k, faces));
+            if (options.refine_normals) p.frame = make_frame(points_[k], jet_normal(p.frame, h, all));
+            if (smooth || options.sector_patches) {
+                QuadraticFit fit = fit_quadratic(p.frame, h, one);
+                if (fit.condition < kPoorCondition && all.size() > one.size()) {
+                    const QuadraticFit wider = fit_quadratic(p.frame, h, all);
+                    if (wider.condition > fit.condition) fit = wider;
+                }
+                p.a = fit.coeffs[0];
+                p.b = fit.coeffs[1];
+                p.c = fit.coeffs[2];
+            }
+            patches_.push_back(p);
+        }
+        patch_begin_.push_back(static_cast<std::int32_t>(patches_.size()));
+        if (smooth) {
+            frame_[k] = patches_.back().frame;
+        } else {
+            faces.assign(row.begin(), row.end());
+            frame_[k] = make_frame(points_[k], row.empty() ? Vec3{0, 0, 1} : fan_normal(k, faces));
+        }
+    }
+}
+
+std::int32_t SurfaceModel::edge_index_of(std::int32_t a, std::int32_t b) const {
+    const std::array<std::int32_t, 2> e = a < b ? std::array<std::int32_t, 2>{a, b} : std::array<std::int32_t, 2>{b, a};
+    const auto it = std::lower_bound(edges_.begin(), edges_.end(), e);
+    return it != edges_.end() && *it == e ? static_cast<std::int32_t>(it - edges_.begin()) : -1;
+}
+
+// Patch P of (k, sector s) blends with itself and, for each face of the sector
+// and each other vertex j of the face, the patch of j's sector holding the face.
+void SurfaceModel::build_blend_sets() {
+    blend_ = Csr{};
+    std::vector<std::int32_t> set;
+    for (std::size_t k = 0; k < points_.size(); ++k) {
+        const auto row = vertex_faces_.row(k);
+        const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
+        for (std::int32_t s = 0; s < sector_count_[k]; ++s) {
+            const std::int32_t self = patch_begin_[k] + s;
+            set.clear();
+            for (std::size_t i = 0; i < row.size(); ++i) {
+                if (slot_sector_[base + i] != s) continue;
+                const auto f = static_cast<std::size_t>(row[i]);
+                for (int c = 0; c < 3; ++c) {
+                    const auto j = static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(c)]);
+                    if (j == k) continue;
+                    const auto rj = vertex_faces_.row(j);
+                    const auto slot = static_cast<std::size_t>(std::lower_bound(rj.begin(), rj.end(), row[i]) - rj.begin());
+                    set.push_back(patch_begin_[j] + slot_sector_[static_cast<std::size_t>(vertex_faces_.offsets[j]) + slot]);
+                }
+            }
+            std::sort(set.begin(), set.end());
+            set.erase(std::unique(set.begin(), set.end()), set.end());
+            blend_.items.push_back(self);
+            blend_.items.insert(blend_.items.end(), set.begin(), set.end());
+            blend_.offsets.push_back(static_cast<std::int32_t>(blend_.items.size()));
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Search structures
+
+void SurfaceModel::build_search() {
+    const std::size_t n = points_.size();
+    std::int32_t parts = 0;
+    for (std::int32_t p : face_part_) parts = std::max(parts, p + 1);
+    const auto lines = static_cast<std::int32_t>(line_closed_.size());
+    class_.assign(n, parts + lines);  // Corners (and isolated vertices): one class
+    for (std::size_t v = 0; v < n; ++v) {
+        if (kind_[v] == SurfaceVertexKind::Smooth) class_[v] = face_part_[static_cast<std::size_t>(vertex_faces_.row(v)[0])];
+        if (kind_[v] == SurfaceVertexKind::Feature) class_[v] = parts + line_[v];
+    }
+    std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(parts + lines + 1));
+    for (std::size_t v = 0; v < n; ++v) members[static_cast<std::size_t>(class_[v])].push_back(static_cast<std::int32_t>(v));
+    class_tree_.clear();
+    for (auto& m : members) class_tree_.emplace_back(points_, std::move(m));
+    std::vector<std::int32_t> everyone(n);
+    for (std::size_t v = 0; v < n; ++v) everyone[v] = static_cast<std::int32_t>(v);
+    all_tree_ = KdTree(points_, std::move(everyone));
+
+    // Certified radius: half the distance to the nearest member outside {v} and its one-ring.
+    class_radius2_.assign(n, 0.0);
+    all_radius2_.assign(n, 0.0);
+    for (std::size_t v = 0; v < n; ++v) {
+        const auto vi = static_cast<std::int32_t>(v);
+        auto outside = [&](std::int32_t i) { return i != vi && !is_neighbor(vi, i); };
+        const KdTree::Hit own = class_tree_[static_cast<std::size_t>(class_[v])].nearest(points_[v], outside);
+        const KdTree::Hit any = all_tree_.nearest(points_[v], outside);
+        class_radius2_[v] = 0.25 * own.dist2;  // infinity when nothing is outside
+        all_radius2_[v] = 0.25 * any.dist2;
+    }
+}
+
+bool SurfaceModel::is_neighbor(std::int32_t a, std::int32_t b) const {
+    const auto r = vertex_neighbors_.row(static_cast<std::size_t>(a));
+    return std::binary_search(r.begin(), r.end(), b);
+}
+
+std::int32_t SurfaceModel::walk_nearest(const Vec3& x, std::int32_t start, std::int32_t cls) const {
+    std::int32_t cur = start;
+    double best = norm2(x - points_[static_cast<std::size_t>(start)]);
+    // (distance, index) decreases strictly at every step, so the walk ends.
+    for (;;) {
+        std::int32_t next = cur;
+        for (std::int32_t j : vertex_neighbors_.row(static_cast<std::size_t>(cur))) {
+            if (cls >= 0 && class_[static_cast<std::size_t>(j)] != cls) continue;
+            const double d = norm2(x - points_[static_cast<std::size_t>(j)]);
+            if (d < best || (d == best && j < next)) best = d, next = j;
+        }
+        if (next == cur) return cur;
+        cur = next;
+    }
+}
+
+std::int32_t SurfaceModel::nearest_original(const Vec3& x, std::int32_t hint, bool same_kind) const {
+    if (points_.empty()) return -1;
+    if (hint < 0 || static_cast<std::size_t>(hint) >= points_.size()) return all_tree_.nearest(x).index;
+    const std::int32_t cls = same_kind ? class_[static_cast<std::size_t>(hint)] : -1;
+    const std::int32_t c = walk_nearest(x, hint, cls);
+    const double d2 = norm2(x - points_[static_cast<std::size_t>(c)]);
+    const double r2 = cls >= 0 ? class_radius2_[static_cast<std::size_t>(c)] : all_radius2_[static_cast<std::size_t>(c)];
+    if (d2 < r2) return c;
+    const KdTree& tree = cls >= 0 ? class_tree_[static_cast<std::size_t>(cls)] : all_tree_;
+    return tree.nearest(x).index;
+}
+
+// ---------------------------------------------------------------------------
+// Surface evaluation
+
+std::array<double, 2> SurfaceModel::parameters(std::int32_t k, const Vec3& x) const {
+    const Frame& f = frame(k);
+    const Vec3 d = x - f.origin;
+    return {dot(d, f.t1), dot(d, f.t2)};
+}
+
+// The point of patch p vertically (along its normal) above or below x.
+Vec3 SurfaceModel::patch_point(const Patch& p, const Vec3& x) const {
+    const Frame& f = p.frame;
+    const Vec3 d = x - f.origin;
+    const double u = dot(d, f.t1), v = dot(d, f.t2);
+    const double w = p.a * u * u + p.b * u * v + p.c * v * v;
+    Vec3 r;
+    for (int c = 0; c < 3; ++c) r[c] = f.origin[c] + (u * f.t1[c] + v * f.t2[c] + w * f.normal[c]);
+    return r;
+}
+
+Vec3 SurfaceModel::patch_normal(const Patch& p, const Vec3& x) const {
+    const Frame& f = p.frame;
+    const Vec3 d = x - f.origin;
+    const double u = dot(d, f.t1), v = dot(d, f.t2);
+    const double wu = 2 * p.a * u + p.b * v, wv = p.b * u + 2 * p.c * v;
+    return normalized(f.normal - wu * f.t1 - wv * f.t2);
+}
+
+// Sector patch of a Feature/Corner vertex for the tangent direction (u, v):
+// the fan face whose projected wedge contains it, else the face nearest in angle.
+std::int32_t SurfaceModel::patch_for_direction(std::int32_t k, double u, double v) const {
+    const auto ks = static_cast<std::size_t>(k);
+    if (sector_count_[ks] == 0) return -1;
+    if (sector_count_[ks] == 1 || (u == 0 && v == 0)) return patch_begin_[ks];
+    const auto row = vertex_faces_.row(ks);
+    const auto base = static_cast<std::size_t>(vertex_faces_.offsets[ks]);
+    const double len = std::hypot(u, v);
+    std::size_t best = 0;
+    double best_cos = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < row.size(); ++i) {
+        std::int32_t a, b;
+        corner_of(&oriented_[3 * static_cast<std::size_t>(row[i])], k, a, b);
+        const auto pa = parameters(k, points_[static_cast<std::size_t>(a)]), pb = parameters(k, points_[static_cast<std::size_t>(b)]);
+        if (cross2(pa[0], pa[1], pb[0], pb[1]) > 0 && cross2(pa[0], pa[1], u, v) >= 0 && cross2(u, v, pb[0], pb[1]) >= 0)
+            return patch_begin_[ks] + slot_sector_[base + i];
+        const double la = std::hypot(pa[0], pa[1]), lb = std::hypot(pb[0], pb[1]);
+        if (!(la > 0 && lb > 0)) continue;
+        const double mx = pa[0] / la + pb[0] / lb, my = pa[1] / la + pb[1] / lb, ml = std::hypot(mx, my);
+        const double c = ml > 0 ? (mx * u + my * v) / (ml * len) : -2.0;
+        if (c > best_cos) best_cos = c, best = i;
+    }
+    return patch_begin_[ks] + slot_sector_[base + best];
+}
+
+// Eq. 13 around patch `patch` at x (a point on that patch): the inverse squared
+// distance blend of the points (or normals) above x on the blend set.
+Vec3 SurfaceModel::blend(std::int32_t patch, const Vec3& x, bool normal, double inv_h2) const {
+    const auto row = blend_.row(static_cast<std::size_t>(patch));
+    Vec3 sum{0, 0, 0};
+    double weights = 0;
+    for (std::int32_t q : row) {
+        const Patch& p = patches_[static_cast<std::size_t>(q)];
+        const double w = 1.0 / (norm2(x - p.frame.origin) * inv_h2 + kBlendEps);
+        // Points: accumulate offsets from x, so the own patch (offset 0) keeps x exactly at its vertex.
+        const Vec3 value = normal ? patch_normal(p, x) : (q == patch ? Vec3{0, 0, 0} : patch_point(p, x) - x);
+        sum = sum + w * value;
+        weights += w;
+    }
+    if (normal) return normalized(sum);
+    return x + (1.0 / weights) * sum;
+}
+
+Vec3 SurfaceModel::surface_point(std::int32_t k, double u, double v) const {
+    const Frame& f = frame(k);
+    Vec3 q;
+    for (int c = 0; c < 3; ++c) q[c] = f.origin[c] + (u * f.t1[c] + v * f.t2[c]);
+    const std::int32_t p = patch_for_direction(k, u, v);
+    if (p < 0) return q;
+    const double h = edge_scale(k);
+    return blend(p, patch_point(patches_[static_cast<std::size_t>(p)], q), false, 1.0 / (h * h));
+}
+
+Vec3 SurfaceModel::surface_normal(std::int32_t k, double u, double v) const {
+    const Frame& f = frame(k);
+    if (u == 0 && v == 0) return f.normal;
+    Vec3 q;
+    for (int c = 0; c < 3; ++c) q[c] = f.origin[c] + (u * f.t1[c] + v * f.t2[c]);
+    const std::int32_t p = patch_for_direction(k, u, v);
+    if (p < 0) return f.normal;
+    const double h = edge_scale(k);
+    return blend(p, patch_point(patches_[static_cast<std::size_t>(p)], q), true, 1.0 / (h * h));
+}
+
+Vec3 SurfaceModel::project(const Vec3& x, std::int32_t hint) const {
+    const std::int32_t k = nearest_original(x, hint, true);
+    if (k < 0) return x;
+    switch (kind(k)) {
+        case SurfaceVertexKind::Smooth: {
+            const auto uv = parameters(k, x);
+            return surface_point(k, uv[0], uv[1]);
+        }
+        case SurfaceVertexKind::Feature: return curve_point(k, curve_parameter(k, x));
+        default: return points_[static_cast<std::size_t>(k)];
+    }
+}
+
+Vec3 SurfaceModel::face_normal(std::int32_t f) const {
+    const Vec3& n = face_unit_[static_cast<std::size_t>(f)];
+    return flipped_[static_cast<std::size_t>(f)] ? -1.0 * n : n;
+}
+
+// ---------------------------------------------------------------------------
+// Feature curves
+
+// Point (and d/dtau) at chord distance tau from Feature vertex `from` towards
+// its neighbour `dir`: the smoothstep blend of the two ends' quadratics.
+Vec3 SurfaceModel::segment_point(std::int32_t from, int dir, double tau, Vec3* derivative) const {
+    const auto a = static_cast<std::size_t>(from);
+    const std::int32_t to = fnb_[2 * a + static_cast<std::size_t>(dir)];
+    const double length = flen_[2 * a + static_cast<std::size_t>(dir)];
+    auto quadratic = [&](std::size_t v, double t, Vec3* d) {
+        const CurveCoeffs& q = curve_[v];
+        Vec3 r;
+        for (int c = 0; c < 3; ++c) r[c] = points_[v][c] + (t * q.tangent[c] + t * t * q.half_curv[c]);
+        if (d) *d = q.tangent + (2 * t) * q.half_curv;
+        return r;
+    };
+    const double sa = dir == 0 ? 1.0 : -1.0;
+    Vec3 da;
+    const Vec3 qa = quadratic(a, sa * tau, &da);
+    da = sa * da;
+    if (to < 0 || kind_[static_cast<std::size_t>(to)] != SurfaceVertexKind::Feature) {
+        if (derivative) *derivative = da;
+        return qa;
+    }
+    const auto b = static_cast<std::size_t>(to);
+    const double sb = fnb_[2 * b] == from ? 1.0 : -1.0;
+    Vec3 db;
+    const Vec3 qb = quadratic(b, sb * (length - tau), &db);
+    db = -sb * db;
+    const double s = tau / length, l = s * s * (3 - 2 * s);
+    if (derivative) *derivative = da + (6 * s * (1 - s) / length) * (qb - qa) + l * (db - da);
+    return qa + l * (qb - qa);
+}
+
+SurfaceModel::CurveWalk SurfaceModel::walk_curve(std::int32_t k, double t) const {
+    CurveWalk w;
+    w.from = k;
+    w.dir = t >= 0 ? 0 : 1;
+    double rest = std::abs(t);
+    const auto line = static_cast<std::size_t>(line_[static_cast<std::size_t>(k)]);
+    if (line_closed_[line] && line_length_[line] > 0) rest = std::fmod(rest, line_length_[line]);
+    for (std::size_t step = 0; step <= points_.size(); ++step) {
+        const double length = segment_length(w.from, w.dir);
+        const std::int32_t next = feature_neighbor(w.from, w.dir);
+        if (rest <= length || kind_[static_cast<std::size_t>(next)] != SurfaceVertexKind::Feature) {
+            w.tau = std::min(rest, length);
+            w.excess = rest - w.tau;
+            return w;
+        }
+        rest -= length;
+        w.from = next;
+    }
+    w.tau = segment_length(w.from, w.dir);
+    return w;
+}
+
+Vec3 SurfaceModel::curve_point(std::int32_t k, double t) const {
+    if (kind(k) != SurfaceVertexKind::Feature) return points_[static_cast<std::size_t>(k)];
+    const CurveWalk w = walk_curve(k, t);
+    return segment_point(w.from, w.dir, w.tau, nullptr);
+}
+
+Vec3 SurfaceModel::curve_tangent(std::int32_t k, double t) const {
+    if (kind(k) != SurfaceVertexKind::Feature) return {0, 0, 0};
+    const CurveWalk w = walk_curve(k, t);
+    Vec3 d;
+    segment_point(w.from, w.dir, w.tau, &d);
+    return normalized(w.dir == 0 ? d : -1.0 * d);
+}
+
+std::pair<std::int32_t, double> SurfaceModel::curve_rebase(std::int32_t k, double t) const {
+    if (kind(k) != SurfaceVertexKind::Feature) return {k, 0.0};
+    const CurveWalk w = walk_curve(k, t);
+    const double length = segment_length(w.from, w.dir);
+    const std::int32_t to = feature_neighbor(w.from, w.dir);
+    const double sign = w.dir == 0 ? 1.0 : -1.0;
+    if (w.tau <= 0.5 * length || kind(to) != SurfaceVertexKind::Feature) return {w.from, sign * w.tau};
+    return {to, -sign * (length - w.tau)};
+}
+
+double SurfaceModel::curve_parameter(std::int32_t k, const Vec3& x) const {
+    if (kind(k) != SurfaceVertexKind::Feature) return 0.0;
+    // Coarse: nearest point on the chords of up to kCurveSearchSegments segments each way.
+    double best_t = 0, best_d2 = norm2(x - points_[static_cast<std::size_t>(k)]);
+    for (int dir = 0; dir < 2; ++dir) {
+        std::int32_t cur = k;
+        double travelled = 0;
+        for (int step = 0; step < kCurveSearchSegments; ++step) {
+            const std::int32_t next = feature_neighbor(cur, dir);
+            const double length = segment_length(cur, dir);
+            const Vec3 &p = points_[static_cast<std::size_t>(cur)], chord = points_[static_cast<std::size_t>(next)] - p;
+            const double s = std::clamp(dot(x - p, chord) / (length * length), 0.0, 1.0);
+            const double d2 = norm2(x - (p + s * chord));
+            if (d2 < best_d2) best_d2 = d2, best_t = (dir == 0 ? 1.0 : -1.0) * (travelled + s * length);
+            if (kind(next) != SurfaceVertexKind::Feature || next == k) break;
+            travelled += length;
+            cur = next;
+        }
+    }
+    // Refine on the curve: Gauss-Newton steps on |C(t) - x|^2, kept only while they help.
+    double t = best_t;
+    Vec3 c = curve_point(k, t);
+    double d2 = norm2(x - c);
+    for (int it = 0; it < 8; ++it) {
+        const CurveWalk w = walk_curve(k, t);
+        if (w.excess > 0) t -= (t >= 0 ? 1.0 : -1.0) * w.excess;  // clamped at a Corner end
+        Vec3 d;
+        segment_point(w.from, w.dir, w.tau, &d);
+        const Vec3 g = w.dir == 0 ? d : -1.0 * d;  // dC/dt
+        const double gg = norm2(g);
+        if (!(gg > 0)) break;
+        const double limit = 0.5 * segment_length(w.from, w.dir);
+        const double step = std::clamp(dot(x - c, g) / gg, -limit, limit);
+        const Vec3 c_new = curve_point(k, t + step);
+        const double d2_new = norm2(x - c_new);
+        if (!(d2_new < d2)) break;
+        t += step;
+        c = c_new;
+        d2 = d2_new;
+    }
+    const CurveWalk w = walk_curve(k, t);
+    return w.excess > 0 ? t - (t >= 0 ? 1.0 : -1.0) * w.excess : t;
+}
+
+}  // namespace dmo
