@@ -119,6 +119,7 @@ for m in "${LIST[@]}"; do
   if [ -f "$m" ]; then in="$m"; else in="$MESHES/$m"; fi
   if [ ! -f "$in" ]; then note "mesh $in not found: skipping"; continue; fi
   name="$(basename "$in")"; stem="${name%.*}"
+  [ "$in" = /tmp/ball.msh ] && name="holed_ball.geo (gmsh -3)"
   note "== $name"
 
   if ! meas="$(measure "$in")"; then note "measure.py failed on $in (see $OUTDIR/$name.measure.err)"; continue; fi

@@ -106,8 +106,8 @@ int run_optimize(const OptimizeArgs& a) {
     o.feature_angle = a.feature_angle;
     o.threads = a.threads;
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);
-    if (a.boundary.empty())  // sliding where it is implemented: planar meshes
-        o.boundary = frame.type == dmo::ElementType::Tetrahedron ? dmo::BoundaryMode::Fixed : dmo::BoundaryMode::Slide;
+    if (a.boundary.empty())
+        o.boundary = dmo::BoundaryMode::Slide;
     else if (a.boundary == "fixed" || a.boundary == "slide")
         o.boundary = a.boundary == "fixed" ? dmo::BoundaryMode::Fixed : dmo::BoundaryMode::Slide;
     else
@@ -129,10 +129,11 @@ int run_optimize(const OptimizeArgs& a) {
 
     if (!a.quiet) {
         for (const std::string& warning : r.warnings) fmt::print(stderr, "warning: {}\n", warning);
-        fmt::print("{}: {} vertices ({} interior, {} sliding, {} fixed), {} {} elements\n", a.io.input,
-                   mesh.points.size(), r.vertices.interior, r.vertices.boundary_sliding,
-                   mesh.points.size() - r.vertices.interior - r.vertices.boundary_sliding, q_before.size(),
-                   dmo::element_type_name(frame.type));
+        const dmo::VertexCounts& vc = r.vertices;
+        fmt::print("{}: {} vertices ({} interior, {} on the boundary curve, {} on the surface, {} on feature curves, "
+                   "{} corners, {} fixed), {} {} elements\n",
+                   a.io.input, mesh.points.size(), vc.interior, vc.boundary_sliding, vc.surface, vc.feature, vc.corners,
+                   vc.fixed + vc.user_fixed + vc.non_manifold, q_before.size(), dmo::element_type_name(frame.type));
         fmt::print("metric: {}\n", dmo::metric_definition(o.metric));
         print_stats("before", before, 0);
         print_stats("after", after, 0);
@@ -221,8 +222,8 @@ int main(int argc, char** argv) {
     optimize->add_option("input", opt.io.input, "Input mesh")->required();
     optimize->add_option("-o,--output", opt.io.output, "Output mesh (never the input)")->required();
     optimize->add_option("--boundary", opt.boundary,
-                         "Boundary vertices: 'slide' along the boundary (default for planar meshes) or 'fixed' "
-                         "(default for tetrahedral meshes)");
+                         "Boundary vertices: 'slide' (default) along the boundary curve, the estimated boundary "
+                         "surface and its feature curves, corners fixed; or 'fixed'");
     optimize->add_option("--metric", opt.metric,
                          "Quality metric: mean_ratio (default), min_angle, radius_ratio, condition, scaled_jacobian");
     optimize->add_option("--iterations", opt.iterations, "Maximum number of sweeps (default 100)");

@@ -19,7 +19,8 @@ namespace dmo {
 
 enum class BoundaryMode {
     Fixed,  ///< boundary vertices never move
-    Slide,  ///< boundary vertices move along the boundary (planar meshes: the boundary polyline); corners stay
+    Slide,  ///< boundary vertices move along the boundary (planar: the boundary polyline; tets: the estimated
+            ///< boundary surface and its feature curves); corners stay
 };
 
 struct OptimizeOptions {
@@ -39,6 +40,9 @@ struct OptimizeOptions {
     /// Surface meshes: the exact surface the vertices must stay on. Without it the
     /// surface is estimated from the input mesh.
     std::shared_ptr<const GivenSurface> surface;
+    /// Vertices sliding on an estimated surface stay within this fraction of the
+    /// local edge length of the input triangles (bounds the Hausdorff distance).
+    double surface_tolerance = 0.02;
     double feature_angle = 40.0;        ///< degrees; boundary turns above it are corners (fixed)
     int threads = 0;                    ///< worker threads; 0 = all hardware threads
     bool fast_path = true;              ///< algebraic mean-ratio kernels (tets, planar triangles); false = general path
@@ -56,7 +60,11 @@ struct SweepRecord {
 };
 
 struct VertexCounts {
-    std::size_t interior = 0, boundary_sliding = 0, fixed = 0, corners = 0, non_manifold = 0, user_fixed = 0;
+    std::size_t interior = 0;          ///< free in the volume or plane
+    std::size_t boundary_sliding = 0;  ///< on a planar boundary polyline
+    std::size_t surface = 0;           ///< on the (given or estimated) surface
+    std::size_t feature = 0;           ///< on an estimated feature curve
+    std::size_t fixed = 0, corners = 0, non_manifold = 0, user_fixed = 0;
 };
 
 struct OptimizeReport {

@@ -15,6 +15,8 @@
 #include "mesh/vec.hpp"
 #include "dmo/surface.hpp"
 #include "optimizer/boundary_curves.hpp"
+#include "optimizer/surface_guard.hpp"
+#include "surface/surface_model.hpp"
 
 namespace dmo {
 
@@ -52,6 +54,14 @@ struct CurveSpace {
     Vec3 map(const Param& xi) const { return curve->at(xi[0]); }
 };
 
+/// A polyline of input feature edges on a surface, with the surface guard.
+struct GuardedCurveSpace : CurveSpace {
+    const SurfaceGuard* guard = nullptr;
+    const std::vector<Vec3>* current = nullptr;
+    std::int32_t vertex = 0;
+    bool admissible(const Vec3& x) const { return guard->admissible(vertex, vertex, x, *current); }
+};
+
 /// The tangent plane of a vertex on a given surface, mapped onto the surface
 /// by its projector: candidates are generated on the surface itself.
 struct GivenSurfaceSpace {
@@ -65,6 +75,25 @@ struct GivenSurfaceSpace {
     Param start() const { return Param{}; }
     Param extent() const { return extents; }
     Vec3 map(const Param& xi) const { return surface->project(origin + xi[0] * axes[0] + xi[1] * axes[1]); }
+};
+
+/// The estimated surface: parameters (u, v) in the tangent frame of the
+/// vertex's nearest original vertex k, mapped by the blended patches (eq. 13).
+struct EstimatedSurfaceSpace {
+    static constexpr int dims = 2;
+    using Param = std::array<double, 2>;
+    const SurfaceModel* model = nullptr;
+    const SurfaceGuard* guard = nullptr;
+    const std::vector<Vec3>* current = nullptr;  ///< current positions (for the guard)
+    std::int32_t vertex = 0;
+    std::int32_t k = 0;
+    Param p0{};
+    Param extents{};
+
+    Param start() const { return p0; }
+    Param extent() const { return extents; }
+    Vec3 map(const Param& xi) const { return model->surface_point(k, xi[0], xi[1]); }
+    bool admissible(const Vec3& x) const { return guard->admissible(k, vertex, x, *current); }
 };
 
 }  // namespace dmo

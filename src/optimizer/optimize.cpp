@@ -16,6 +16,7 @@
 #include "optimizer/candidate_spaces.hpp"
 #include "optimizer/evaluators.hpp"
 #include "optimizer/fast_mean_ratio.hpp"
+#include "optimizer/surface_roles.hpp"
 #include "optimizer/vertex_roles.hpp"
 #include "optimizer/vertex_search.hpp"
 #include "parallel/coloring.hpp"
@@ -34,6 +35,7 @@ void check_options(const OptimizeOptions& o) {
     if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) throw OptionError("feature angle must be within [0, 180] degrees");
     if (o.threads < 0) throw OptionError("threads must not be negative");
     if (o.max_recenters < 0) throw OptionError("max_recenters must not be negative");
+    if (!(o.surface_tolerance > 0)) throw OptionError("surface tolerance must be positive");
 }
 
 // Orthonormal in-plane axes with e1 x e2 = n; exact for axis-aligned planes.
@@ -53,6 +55,9 @@ struct Context {
     std::array<Vec3, 2> axes2{};
     std::vector<double> local_length;  ///< mean distance to the one-ring at the start
     SearchParams search;
+    std::unique_ptr<SurfaceModel> model;  ///< estimated surface (surface meshes, sliding tet boundaries)
+    std::vector<std::int32_t> nearest;    ///< per vertex: its nearest original vertex on the model
+    std::unique_ptr<SurfaceGuard> guard;  ///< keeps sliding vertices near the input surface
 };
 
 std::vector<std::int32_t> oriented_elements(const Mesh& mesh, const MeshFrame& frame) {
@@ -86,6 +91,23 @@ GivenSurfaceSpace given_surface_space(const Context& c, std::int32_t v) {
     return space;
 }
 
+EstimatedSurfaceSpace estimated_surface_space(const Context& c, std::int32_t v) {
+    EstimatedSurfaceSpace space;
+    space.model = c.model.get();
+    space.guard = c.guard.get();
+    space.current = &c.mesh.points;
+    space.vertex = v;
+    space.k = c.nearest[v];
+    space.p0 = c.model->parameters(space.k, c.mesh.points[v]);
+    const Frame& f = c.model->frame(space.k);
+    for (std::int32_t w : c.topology.vertex_neighbors.row(v)) {
+        const Vec3 d = c.mesh.points[w] - c.mesh.points[v];
+        space.extents[0] = std::max(space.extents[0], std::abs(dot(d, f.t1)));
+        space.extents[1] = std::max(space.extents[1], std::abs(dot(d, f.t2)));
+    }
+    return space;
+}
+
 CurveSpace curve_space(Context& c, std::int32_t v) {
     const CurvePosition& pos = c.roles.curves.position[v];
     CurveSpace space;
@@ -100,7 +122,32 @@ CurveSpace curve_space(Context& c, std::int32_t v) {
 template <class Evaluator>
 double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch& scratch) {
     const Vec3 before = c.mesh.points[v];
-    if (c.roles.role[v] == VertexRole::Surface) {
+    const VertexRole role = c.roles.role[v];
+    if (role == VertexRole::Surface && !c.options.surface) {
+        const EstimatedSurfaceSpace space = estimated_surface_space(c, v);
+        eval.gather(c.topology, c.mesh.points, v, c.model->surface_normal(space.k, space.p0[0], space.p0[1]));
+        const auto r = search_vertex(space, eval, c.search, scratch);
+        if (!r.improved) return 0.0;
+        c.mesh.points[v] = r.position;
+        c.nearest[v] = c.model->nearest_original(r.position, space.k);
+        return norm(c.mesh.points[v] - before) / c.local_length[v];
+    }
+    if (role == VertexRole::Feature) {
+        // Feature vertices slide on the polyline of input feature edges: they stay
+        // exactly on the input feature lines.
+        GuardedCurveSpace space;
+        static_cast<CurveSpace&>(space) = curve_space(c, v);
+        space.guard = c.guard.get();
+        space.current = &c.mesh.points;
+        space.vertex = v;
+        eval.gather(c.topology, c.mesh.points, v, c.model->frame(v).normal);
+        const auto r = search_vertex(space, eval, c.search, scratch);
+        if (!r.improved) return 0.0;
+        c.mesh.points[v] = r.position;
+        c.roles.curves.position[v].s = r.param[0];
+        return norm(c.mesh.points[v] - before) / c.local_length[v];
+    }
+    if (role == VertexRole::Surface) {
         // Folding is measured against the surface normal at the vertex itself.
         eval.gather(c.topology, c.mesh.points, v, c.options.surface->normal(before));
         const auto r = search_vertex(given_surface_space(c, v), eval, c.search, scratch);
@@ -129,8 +176,9 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
 
 // Normal that 2D element orientation is measured against: the plane's, or the
 // given surface's at the element centroid (so folds show as negative quality).
-Vec3 reference_normal(const Context& c, std::span<const Vec3> p) {
-    if (c.frame.planar || c.topology.type == ElementType::Tetrahedron || !c.options.surface) return c.frame.normal;
+Vec3 reference_normal(const Context& c, std::int32_t first_vertex, std::span<const Vec3> p) {
+    if (c.frame.planar || c.topology.type == ElementType::Tetrahedron) return c.frame.normal;
+    if (!c.options.surface) return c.model->frame(c.nearest[first_vertex]).normal;
     Vec3 centroid{0, 0, 0};
     for (const Vec3& x : p) centroid = centroid + (1.0 / static_cast<double>(p.size())) * x;
     return c.options.surface->normal(c.options.surface->project(centroid));
@@ -146,7 +194,7 @@ std::vector<double> qualities(const Context& c) {
         Vec3 p[4];
         for (int j = 0; j < k; ++j) p[j] = c.mesh.points[c.topology.elements[static_cast<std::size_t>(e) * k + j]];
         const std::span<const Vec3> view(p, static_cast<std::size_t>(k));
-        const Vec3 n = reference_normal(c, view);
+        const Vec3 n = reference_normal(c, c.topology.elements[static_cast<std::size_t>(e) * k], view);
         q[static_cast<std::size_t>(e)] =
             user ? (*user)(c.topology.type, view, n) : element_quality(c.options.metric, c.topology.type, view, n);
     }
@@ -172,12 +220,9 @@ void check_mesh(const Mesh& mesh, const MeshFrame& frame, const OptimizeOptions&
     if (!o.user_metric && !metric_supports(o.metric, frame.type))
         throw OptionError(std::string("metric ") + metric_name(o.metric) + " is not defined for " +
                           element_type_name(frame.type) + " elements");
-    if (frame.type == ElementType::Tetrahedron && o.boundary == BoundaryMode::Slide)
-        throw OptionError("--boundary slide is not available for tetrahedral meshes yet (boundary surface "
-                          "estimation is not implemented); use --boundary fixed");
-    if (frame.type != ElementType::Tetrahedron && !frame.planar && !o.surface)
-        throw InputError(std::string("the ") + element_type_name(frame.type) +
-                         " mesh is not planar: give its surface (--surface); surface estimation is not implemented yet");
+    if (o.surface && (frame.type == ElementType::Tetrahedron || frame.planar))
+        throw OptionError("a given surface applies to surface meshes only (this mesh is " +
+                          std::string(frame.planar ? "planar" : "tetrahedral") + ")");
     (void)mesh;
 }
 
@@ -188,10 +233,24 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     check_options(options);
     validate(mesh, "mesh");
     OptimizeReport report;
-    Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}};
+    Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}};
     check_mesh(mesh, c.frame, options);
     c.topology = build_topology(c.frame.type, oriented_elements(mesh, c.frame), mesh.points.size());
     c.roles = assign_roles(mesh, c.topology, c.frame, options);
+    const bool surface_mesh = c.frame.type != ElementType::Tetrahedron && !c.frame.planar;
+    const bool sliding_tets = c.frame.type == ElementType::Tetrahedron && options.boundary == BoundaryMode::Slide;
+    if ((surface_mesh && !options.surface) || sliding_tets) {
+        c.model = build_surface_model(mesh, c.topology, options);
+        c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), options.surface_tolerance);
+        if (surface_mesh) orient_like_model(c.topology, *c.model);
+        assign_surface_roles(c.topology, *c.model, options.boundary == BoundaryMode::Fixed, c.roles);
+        attach_feature_polylines(mesh, *c.model, c.roles);
+        c.nearest.resize(mesh.points.size());
+        std::iota(c.nearest.begin(), c.nearest.end(), 0);
+        if (c.model->counts().reoriented_faces > 0)
+            c.roles.warnings.push_back(std::to_string(c.model->counts().reoriented_faces) +
+                                       " triangles are oriented against their neighbours; measured as reoriented");
+    }
     c.axes2 = plane_axes(c.frame.normal);
     c.search = {options.grid, options.depth, options.initial_scale, options.max_recenters};
     report.vertices = c.roles.counts;

@@ -1,7 +1,10 @@
 #include "optimizer/vertex_roles.hpp"
 
 #include <cmath>
+#include <algorithm>
+#include <array>
 #include <map>
+#include <set>
 #include <numbers>
 
 #include "mesh/vec.hpp"
@@ -12,9 +15,45 @@ namespace {
 // Vertices of lower-dimensional elements are constraints. On planar meshes a
 // boundary edge stored as a Line element only names the boundary (it slides
 // with it), but a Line elsewhere, a Point, or the meeting point of two Lines
-// with different references (two geometric curves) must stay.
-void mark_constraints(const Mesh& mesh, const Topology& topology, std::vector<std::uint8_t>& fixed) {
+// with different references (two geometric curves) must stay. On tet meshes,
+// stored boundary triangles and edges on the boundary name the boundary surface
+// and its feature lines (the surface model slides them); anything inside the
+// volume (an embedded surface) stays. On surface meshes, Lines are feature
+// lines of the surface model.
+void mark_constraints(const Mesh& mesh, const Topology& topology, bool planar, std::vector<std::uint8_t>& fixed) {
     const int primary_dim = topological_dimension(topology.type);
+    if (primary_dim == 2 && !planar) {
+        for (const ElementBlock& block : mesh.blocks)
+            if (block.type == ElementType::Point)
+                for (std::int32_t v : block.nodes) fixed[v] = 1;
+        return;
+    }
+    if (primary_dim == 3) {
+        std::set<std::array<std::int32_t, 3>> faces;
+        for (std::size_t i = 0; i + 2 < topology.boundary_facets.size(); i += 3) {
+            std::array<std::int32_t, 3> f{topology.boundary_facets[i], topology.boundary_facets[i + 1], topology.boundary_facets[i + 2]};
+            std::sort(f.begin(), f.end());
+            faces.insert(f);
+        }
+        for (const ElementBlock& block : mesh.blocks) {
+            if (block.type == ElementType::Tetrahedron) continue;
+            const int k = nodes_per_element(block.type);
+            for (std::size_t e = 0; e < block.size(); ++e) {
+                const std::int32_t* nodes = &block.nodes[e * k];
+                bool on_boundary = block.type != ElementType::Point && block.type != ElementType::Quad;
+                if (block.type == ElementType::Triangle) {
+                    std::array<std::int32_t, 3> f{nodes[0], nodes[1], nodes[2]};
+                    std::sort(f.begin(), f.end());
+                    on_boundary = faces.count(f) > 0;
+                } else if (block.type == ElementType::Line) {
+                    on_boundary = topology.on_boundary[nodes[0]] && topology.on_boundary[nodes[1]];
+                }
+                if (!on_boundary)
+                    for (int j = 0; j < k; ++j) fixed[nodes[j]] = 1;
+            }
+        }
+        return;
+    }
     std::map<std::pair<std::int32_t, std::int32_t>, bool> boundary_edges;
     if (primary_dim == 2)
         for (std::size_t i = 0; i + 1 < topology.boundary_facets.size(); i += 2) {
@@ -66,10 +105,11 @@ VertexRoles assign_roles(const Mesh& mesh, const Topology& topology, const MeshF
     const std::size_t n = mesh.points.size();
     VertexRoles roles;
     roles.role.assign(n, VertexRole::Interior);
+    roles.fixed_reason.assign(n, FixedReason::Free);
     std::vector<std::uint8_t> user_fixed(n, 0), constraint(n, 0), used(n, 0);
     for (std::int32_t v : mesh.corners) user_fixed[v] = 1;
     for (std::int32_t v : mesh.required_vertices) user_fixed[v] = 1;
-    mark_constraints(mesh, topology, constraint);
+    mark_constraints(mesh, topology, frame.planar, constraint);
     for (std::int32_t v : topology.elements) used[v] = 1;
 
     const bool planar_2d = topological_dimension(topology.type) == 2 && frame.planar;
@@ -78,38 +118,36 @@ VertexRoles assign_roles(const Mesh& mesh, const Topology& topology, const MeshF
     std::size_t bow_ties = 0;
     for (std::size_t v = 0; v < n; ++v) {
         VertexRole& r = roles.role[v];
+        FixedReason& why = roles.fixed_reason[v];
         if (!used[v]) {
             r = VertexRole::Fixed;  // isolated vertex: kept as it is
-            ++roles.counts.fixed;
+            why = FixedReason::Isolated;
             continue;
         }
         if (user_fixed[v] || constraint[v]) {
             r = VertexRole::Fixed;
-            ++roles.counts.user_fixed;
+            why = FixedReason::User;
             continue;
         }
         const bool bow_tie = planar_2d && topology.on_boundary[v] && adj[v].size() != 2;
         if (topology.non_manifold[v] || bow_tie) {
             r = VertexRole::Fixed;
-            ++roles.counts.non_manifold;
+            why = FixedReason::NonManifold;
             bow_ties += bow_tie;
             continue;
         }
         if (!topology.on_boundary[v]) {
             if (topological_dimension(topology.type) == 2 && !frame.planar) r = VertexRole::Surface;
-            ++roles.counts.interior;
             continue;
         }
         r = VertexRole::Fixed;
+        why = FixedReason::Boundary;
         if (planar_2d && options.boundary == BoundaryMode::Slide) {
-            if (turn_angle_degrees(mesh.points[adj[v][0]], mesh.points[v], mesh.points[adj[v][1]]) <= options.feature_angle) {
+            if (turn_angle_degrees(mesh.points[adj[v][0]], mesh.points[v], mesh.points[adj[v][1]]) <= options.feature_angle)
                 slides[v] = 1;
-                continue;
-            }
-            ++roles.counts.corners;
-            continue;
+            else
+                why = FixedReason::Corner;
         }
-        ++roles.counts.fixed;
     }
     if (planar_2d) {
         std::vector<std::int32_t> edges(topology.boundary_facets.begin(), topology.boundary_facets.end());
@@ -117,17 +155,37 @@ VertexRoles assign_roles(const Mesh& mesh, const Topology& topology, const MeshF
         for (std::size_t v = 0; v < n; ++v)
             if (slides[v] && roles.curves.position[v].curve >= 0) {
                 roles.role[v] = VertexRole::Curve;
-                ++roles.counts.boundary_sliding;
-            } else if (slides[v]) {
-                ++roles.counts.fixed;
+                roles.fixed_reason[v] = FixedReason::Free;
             }
     }
+    recount_roles(roles);
     if (topology.non_manifold_facets > 0)
         roles.warnings.push_back(std::to_string(topology.non_manifold_facets) +
                                  " non-manifold facets (shared by more than two elements): their vertices are held fixed");
     if (bow_ties > 0)
         roles.warnings.push_back(std::to_string(bow_ties) + " non-manifold boundary vertices held fixed");
     return roles;
+}
+
+void recount_roles(VertexRoles& roles) {
+    VertexCounts c;
+    for (std::size_t v = 0; v < roles.role.size(); ++v) {
+        switch (roles.role[v]) {
+            case VertexRole::Interior: ++c.interior; break;
+            case VertexRole::Curve: ++c.boundary_sliding; break;
+            case VertexRole::Surface: ++c.surface; break;
+            case VertexRole::Feature: ++c.feature; break;
+            case VertexRole::Fixed:
+                switch (roles.fixed_reason[v]) {
+                    case FixedReason::Corner: ++c.corners; break;
+                    case FixedReason::NonManifold: ++c.non_manifold; break;
+                    case FixedReason::User: ++c.user_fixed; break;
+                    default: ++c.fixed; break;
+                }
+                break;
+        }
+    }
+    roles.counts = c;
 }
 
 }  // namespace dmo

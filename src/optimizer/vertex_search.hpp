@@ -49,6 +49,14 @@ inline std::vector<double>& unit_offsets(int n) {
     return cache;
 }
 
+/// Index of the largest value; strict '>' so ties go to the lowest index.
+inline int argmax(const std::vector<double>& q, int count) {
+    int best = 0;
+    for (int idx = 1; idx < count; ++idx)
+        if (q[static_cast<std::size_t>(idx)] > q[static_cast<std::size_t>(best)]) best = idx;
+    return best;
+}
+
 template <class Space, class Evaluator>
 SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, const SearchParams& p,
                                         SearchScratch& scratch) {
@@ -84,10 +92,16 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
             }
         }
         eval.batch(scratch.positions.data(), count, scratch.qualities.data());
-        int best = 0;
-        for (int idx = 1; idx < count; ++idx)  // strict '>' : ties go to the lowest index
-            if (scratch.qualities[static_cast<std::size_t>(idx)] > scratch.qualities[static_cast<std::size_t>(best)])
-                best = idx;
+        int best = argmax(scratch.qualities, count);
+        if constexpr (requires(const Space& s, const Vec3& x) { s.admissible(x); }) {
+            // Spaces that constrain where a vertex may go (e.g. near the input
+            // surface) are asked lazily: only the winner, then the next best.
+            while (scratch.qualities[static_cast<std::size_t>(best)] > result.quality &&
+                   !space.admissible(scratch.positions[static_cast<std::size_t>(best)])) {
+                scratch.qualities[static_cast<std::size_t>(best)] = -std::numeric_limits<double>::infinity();
+                best = argmax(scratch.qualities, count);
+            }
+        }
         // The screened winner is accepted only if it strictly improves in full precision.
         const double verified = scratch.qualities[static_cast<std::size_t>(best)] > -std::numeric_limits<double>::infinity()
                                     ? eval.exact(scratch.positions[static_cast<std::size_t>(best)])

@@ -23,15 +23,23 @@ Frame make_frame(const Vec3& origin, const Vec3& normal) {
 
 namespace {
 
+constexpr double kMaxScaledCoeff = 2.0;  // largest |a| h, |b| h, |c| h of a quadratic patch
+
 // Scaled local coordinates (u, v, w) / h of a sample.
 Vec3 local(const Frame& f, double inv_h, const Vec3& p) {
     const Vec3 d = p - f.origin;
     return {inv_h * dot(d, f.t1), inv_h * dot(d, f.t2), inv_h * dot(d, f.normal)};
 }
 
+// Smallest / largest eigenvalue of a symmetric positive semi-definite matrix.
 template <int N>
 double condition_of(const Eigen::Matrix<double, N, N>& m) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(m, Eigen::EigenvaluesOnly);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig;
+    if constexpr (N == 3) {
+        eig.computeDirect(m, Eigen::EigenvaluesOnly);  // closed form
+    } else {
+        eig.compute(m, Eigen::EigenvaluesOnly);
+    }
     const double hi = eig.eigenvalues()(N - 1), lo = eig.eigenvalues()(0);
     return hi > 0 ? std::max(lo, 0.0) / hi : 0.0;
 }
@@ -53,9 +61,14 @@ QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSamp
     if (!(top > 0)) return fit;
     fit.condition = condition_of<3>(m);
     m += 1e-10 * top * Eigen::Matrix3d::Identity();
-    const Eigen::Vector3d x = m.ldlt().solve(r);
+    Eigen::Vector3d x = m.ldlt().solve(r);
+    if (!x.allFinite()) x.setZero();
+    // A bend of more than kMaxScaledCoeff * h over one edge length is not resolved by the
+    // mesh (folded input): shrink the patch towards the plane instead of extrapolating it.
+    const double largest = x.cwiseAbs().maxCoeff();
+    if (largest > kMaxScaledCoeff) x *= kMaxScaledCoeff / largest;
     // W = A U^2 + ... with U = u/h, W = w/h  =>  a = A / h.
-    for (int i = 0; i < 3; ++i) fit.coeffs[static_cast<std::size_t>(i)] = std::isfinite(x(i)) ? x(i) * inv_h : 0.0;
+    for (int i = 0; i < 3; ++i) fit.coeffs[static_cast<std::size_t>(i)] = x(i) * inv_h;
     return fit;
 }
 

@@ -28,7 +28,8 @@ struct QuadraticFit {
 
 /// Weighted least squares for a, b, c; a tiny ridge (1e-10 of the largest
 /// eigenvalue) keeps unconstrained directions at zero curvature, so too few or
-/// collinear samples degrade towards a plane instead of failing.
+/// collinear samples degrade towards a plane instead of failing. Coefficients
+/// are capped at 2 / h in magnitude (folded input), keeping patches bounded.
 QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSample> samples);
 
 /// Unit normal of the weighted 2-jet at the origin, or frame.normal when the fit

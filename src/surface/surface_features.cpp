@@ -72,10 +72,20 @@ std::int32_t slot_of(const Csr& csr, std::size_t row, std::int32_t item) {
 
 }  // namespace
 
+std::int32_t SurfaceModel::face_edge(std::int32_t f, std::int32_t a, std::int32_t b) const {
+    const std::int32_t* t = &triangles_[3 * static_cast<std::size_t>(f)];
+    for (int i = 0; i < 3; ++i) {
+        const std::int32_t p = t[i], q = t[(i + 1) % 3];
+        if ((p == a && q == b) || (p == b && q == a)) return face_edges_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
+    }
+    return -1;
+}
+
 void SurfaceModel::build_edges() {
     struct Rec {
         Edge e;
         std::int32_t face;
+        std::int32_t local;  ///< edge (t[local], t[local + 1]) of the input triangle
     };
     std::vector<Rec> recs;
     const std::size_t faces = triangles_.size() / 3;
@@ -83,17 +93,20 @@ void SurfaceModel::build_edges() {
     for (std::size_t f = 0; f < faces; ++f) {
         if (degenerate_[f]) continue;
         const std::int32_t* t = &triangles_[3 * f];
-        for (int i = 0; i < 3; ++i) recs.push_back({sorted_edge(t[i], t[(i + 1) % 3]), static_cast<std::int32_t>(f)});
+        for (int i = 0; i < 3; ++i) recs.push_back({sorted_edge(t[i], t[(i + 1) % 3]), static_cast<std::int32_t>(f), i});
     }
     std::sort(recs.begin(), recs.end(), [](const Rec& a, const Rec& b) { return a.e < b.e || (a.e == b.e && a.face < b.face); });
     edges_.clear();
     edge_faces_ = Csr{};
+    face_edges_.assign(3 * faces, -1);
     for (std::size_t i = 0; i < recs.size(); ++i) {
         if (i == 0 || recs[i].e != recs[i - 1].e) {
             if (i > 0) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
             edges_.push_back(recs[i].e);
         }
         edge_faces_.items.push_back(recs[i].face);
+        face_edges_[3 * static_cast<std::size_t>(recs[i].face) + static_cast<std::size_t>(recs[i].local)] =
+            static_cast<std::int32_t>(edges_.size() - 1);
     }
     if (!recs.empty()) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
 }
@@ -114,7 +127,7 @@ void SurfaceModel::orient_faces() {
             const std::int32_t* tg = &triangles_[3 * g];
             for (int i = 0; i < 3; ++i) {
                 const std::int32_t a = tg[i], b = tg[(i + 1) % 3];
-                const auto e = static_cast<std::size_t>(edge_index(edges_, a, b));
+                const auto e = static_cast<std::size_t>(face_edges_[3 * g + static_cast<std::size_t>(i)]);
                 const auto ef = edge_faces_.row(e);
                 if (ef.size() != 2) continue;
                 const auto h = static_cast<std::size_t>(ef[0] == static_cast<std::int32_t>(g) ? ef[1] : ef[0]);
@@ -191,7 +204,7 @@ void SurfaceModel::build_sectors() {
             const std::int32_t* t = &oriented_[3 * static_cast<std::size_t>(row[i])];
             for (int j = 0; j < 3; ++j) {
                 if (t[j] == static_cast<std::int32_t>(k)) continue;
-                const auto e = static_cast<std::size_t>(edge_index(edges_, static_cast<std::int32_t>(k), t[j]));
+                const auto e = static_cast<std::size_t>(face_edge(row[i], static_cast<std::int32_t>(k), t[j]));
                 if (edge_feature_[e]) continue;
                 for (std::int32_t g : edge_faces_.row(e)) sets.unite(static_cast<std::int32_t>(i), slot_of(vertex_faces_, k, g));
             }

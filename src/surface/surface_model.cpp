@@ -10,6 +10,7 @@
 
 #include "dmo/error.hpp"
 #include "mesh/vec.hpp"
+#include "parallel/thread_count.hpp"
 #include "surface/patch_fit.hpp"
 
 namespace dmo {
@@ -19,6 +20,7 @@ constexpr double kBlendEps = 1e-20;      // eq. 13's epsilon, relative to h_k^2
 constexpr double kTwoRingWeight = 0.25;  // weight of two-ring samples in fits
 constexpr double kPoorCondition = 1e-3;  // quadratic fits below this add the two-ring
 constexpr int kCurveSearchSegments = 32;
+constexpr double kFarHint = 4.0;  // walks start only within this many one-ring extents of the hint
 
 void validate_input(const std::vector<Vec3>& points, const std::vector<std::int32_t>& triangles,
                     const std::vector<std::int32_t>& user_edges) {
@@ -116,7 +118,7 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
 
     build_frames_and_patches(options);
     build_blend_sets();
-    build_search();
+    build_search(resolve_threads(options.threads));
 }
 
 // ---------------------------------------------------------------------------
@@ -133,99 +135,106 @@ void corner_of(const std::int32_t* t, std::int32_t k, std::int32_t& a, std::int3
 
 }  // namespace
 
+Vec3 SurfaceModel::fan_normal(std::size_t k, std::span<const std::int32_t> fan) const {
+    // Angle-weighted (Thuermer-Wuethrich), with fallbacks for fans whose normals cancel.
+    Vec3 angle_sum{0, 0, 0}, area_sum{0, 0, 0}, first{0, 0, 0};
+    double angles = 0;
+    for (std::int32_t f : fan) {
+        std::int32_t a, b;
+        corner_of(&oriented_[3 * static_cast<std::size_t>(f)], static_cast<std::int32_t>(k), a, b);
+        const Vec3 ea = points_[static_cast<std::size_t>(a)] - points_[k], eb = points_[static_cast<std::size_t>(b)] - points_[k];
+        const Vec3 c = cross(ea, eb);
+        const double angle = std::atan2(norm(c), dot(ea, eb));
+        const Vec3& nf = face_unit_[static_cast<std::size_t>(f)];
+        angle_sum = angle_sum + angle * nf;
+        area_sum = area_sum + c;
+        angles += angle;
+        if (norm2(first) == 0) first = nf;
+    }
+    if (norm(angle_sum) > 1e-12 * angles) return normalized(angle_sum);
+    if (norm2(area_sum) > 0) return normalized(area_sum);
+    return norm2(first) > 0 ? first : Vec3{0, 0, 1};
+}
+
+struct SurfaceModel::FitScratch {
+    std::vector<std::int32_t> faces, ring, ring2;
+    std::vector<FitSample> one, all;
+};
+
+// Frame and quadratic patch of sector s of vertex k.
+SurfaceModel::Patch SurfaceModel::fit_sector(std::size_t k, std::int32_t s, const SurfaceModelOptions& options,
+                                             FitScratch& w) const {
+    const auto row = vertex_faces_.row(k);
+    const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
+    const double h = scale_[k];
+    w.faces.clear();
+    w.ring.clear();
+    w.ring2.clear();
+    for (std::size_t i = 0; i < row.size(); ++i)
+        if (slot_sector_[base + i] == s) w.faces.push_back(row[i]);
+    for (std::int32_t f : w.faces) {
+        std::int32_t a, b;
+        corner_of(&oriented_[3 * static_cast<std::size_t>(f)], static_cast<std::int32_t>(k), a, b);
+        w.ring.push_back(a);
+        w.ring.push_back(b);
+        // Two-ring: across the outer edge, unless that edge is a feature.
+        const std::int32_t e = face_edge(f, a, b);
+        if (e < 0 || edge_feature_[static_cast<std::size_t>(e)]) continue;
+        for (std::int32_t g : edge_faces_.row(static_cast<std::size_t>(e)))
+            if (g != f)
+                for (int j = 0; j < 3; ++j) w.ring2.push_back(oriented_[3 * static_cast<std::size_t>(g) + static_cast<std::size_t>(j)]);
+    }
+    std::sort(w.ring.begin(), w.ring.end());
+    w.ring.erase(std::unique(w.ring.begin(), w.ring.end()), w.ring.end());
+    std::sort(w.ring2.begin(), w.ring2.end());
+    w.ring2.erase(std::unique(w.ring2.begin(), w.ring2.end()), w.ring2.end());
+    w.one.clear();
+    for (std::int32_t v : w.ring) w.one.push_back({points_[static_cast<std::size_t>(v)], 1.0});
+    w.all = w.one;
+    for (std::int32_t v : w.ring2)
+        if (v != static_cast<std::int32_t>(k) && !std::binary_search(w.ring.begin(), w.ring.end(), v))
+            w.all.push_back({points_[static_cast<std::size_t>(v)], kTwoRingWeight});
+
+    Patch p;
+    p.vertex = static_cast<std::int32_t>(k);
+    p.frame = make_frame(points_[k], fan_normal(k, w.faces));
+    if (options.refine_normals) p.frame = make_frame(points_[k], jet_normal(p.frame, h, w.all));
+    if (kind_[k] == SurfaceVertexKind::Smooth || options.sector_patches) {
+        QuadraticFit fit = fit_quadratic(p.frame, h, w.one);
+        if (fit.condition < kPoorCondition && w.all.size() > w.one.size()) {
+            const QuadraticFit wider = fit_quadratic(p.frame, h, w.all);
+            if (wider.condition > fit.condition) fit = wider;
+        }
+        p.a = fit.coeffs[0];
+        p.b = fit.coeffs[1];
+        p.c = fit.coeffs[2];
+    }
+    return p;
+}
+
+// Vertices are independent: fitted in parallel into fixed slots (deterministic).
 void SurfaceModel::build_frames_and_patches(const SurfaceModelOptions& options) {
     const std::size_t n = points_.size();
     frame_.assign(n, Frame{});
-    patch_begin_.assign(1, 0);
-    patches_.clear();
-    std::vector<std::int32_t> faces, ring, ring2;
-    std::vector<FitSample> one, all;
-
-    // Angle-weighted normal of a fan (Thuermer-Wuethrich), with fallbacks for fans that cancel.
-    auto fan_normal = [&](std::size_t k, const std::vector<std::int32_t>& fan) {
-        Vec3 angle_sum{0, 0, 0}, area_sum{0, 0, 0}, first{0, 0, 0};
-        double angles = 0;
-        for (std::int32_t f : fan) {
-            std::int32_t a, b;
-            corner_of(&oriented_[3 * static_cast<std::size_t>(f)], static_cast<std::int32_t>(k), a, b);
-            const Vec3 ea = points_[static_cast<std::size_t>(a)] - points_[k], eb = points_[static_cast<std::size_t>(b)] - points_[k];
-            const Vec3 c = cross(ea, eb);
-            const double angle = std::atan2(norm(c), dot(ea, eb));
-            const Vec3& nf = face_unit_[static_cast<std::size_t>(f)];
-            angle_sum = angle_sum + angle * nf;
-            area_sum = area_sum + c;
-            angles += angle;
-            if (norm2(first) == 0) first = nf;
-        }
-        if (norm(angle_sum) > 1e-12 * angles) return normalized(angle_sum);
-        if (norm2(area_sum) > 0) return normalized(area_sum);
-        return norm2(first) > 0 ? first : Vec3{0, 0, 1};
-    };
-
-    for (std::size_t k = 0; k < n; ++k) {
-        const auto row = vertex_faces_.row(k);
-        const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
-        const double h = scale_[k];
-        const bool smooth = kind_[k] == SurfaceVertexKind::Smooth;
-        for (std::int32_t s = 0; s < sector_count_[k]; ++s) {
-            faces.clear();
-            ring.clear();
-            ring2.clear();
-            for (std::size_t i = 0; i < row.size(); ++i)
-                if (slot_sector_[base + i] == s) faces.push_back(row[i]);
-            for (std::int32_t f : faces) {
-                std::int32_t a, b;
-                corner_of(&oriented_[3 * static_cast<std::size_t>(f)], static_cast<std::int32_t>(k), a, b);
-                ring.push_back(a);
-                ring.push_back(b);
-                // Two-ring: across the outer edge, unless that edge is a feature.
-                const std::int32_t e = edge_index_of(a, b);
-                if (e < 0 || edge_feature_[static_cast<std::size_t>(e)]) continue;
-                for (std::int32_t g : edge_faces_.row(static_cast<std::size_t>(e)))
-                    if (g != f)
-                        for (int j = 0; j < 3; ++j) ring2.push_back(oriented_[3 * static_cast<std::size_t>(g) + static_cast<std::size_t>(j)]);
-            }
-            std::sort(ring.begin(), ring.end());
-            ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-            std::sort(ring2.begin(), ring2.end());
-            ring2.erase(std::unique(ring2.begin(), ring2.end()), ring2.end());
-            one.clear();
-            for (std::int32_t v : ring) one.push_back({points_[static_cast<std::size_t>(v)], 1.0});
-            all = one;
-            for (std::int32_t v : ring2)
-                if (v != static_cast<std::int32_t>(k) && !std::binary_search(ring.begin(), ring.end(), v))
-                    all.push_back({points_[static_cast<std::size_t>(v)], kTwoRingWeight});
-
-            Patch p;
-            p.vertex = static_cast<std::int32_t>(k);
-            p.frame = make_frame(points_[k], fan_normal(k, faces));
-            if (options.refine_normals) p.frame = make_frame(points_[k], jet_normal(p.frame, h, all));
-            if (smooth || options.sector_patches) {
-                QuadraticFit fit = fit_quadratic(p.frame, h, one);
-                if (fit.condition < kPoorCondition && all.size() > one.size()) {
-                    const QuadraticFit wider = fit_quadratic(p.frame, h, all);
-                    if (wider.condition > fit.condition) fit = wider;
-                }
-                p.a = fit.coeffs[0];
-                p.b = fit.coeffs[1];
-                p.c = fit.coeffs[2];
-            }
-            patches_.push_back(p);
-        }
-        patch_begin_.push_back(static_cast<std::int32_t>(patches_.size()));
-        if (smooth) {
-            frame_[k] = patches_.back().frame;
-        } else {
-            faces.assign(row.begin(), row.end());
-            frame_[k] = make_frame(points_[k], row.empty() ? Vec3{0, 0, 1} : fan_normal(k, faces));
+    patch_begin_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < n; ++k) patch_begin_[k + 1] = patch_begin_[k] + sector_count_[k];
+    patches_.assign(static_cast<std::size_t>(patch_begin_[n]), Patch{});
+    const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel num_threads(resolve_threads(options.threads))
+    {
+        FitScratch scratch;
+#pragma omp for schedule(dynamic, 256)
+        for (std::int64_t ki = 0; ki < count; ++ki) {
+            const auto k = static_cast<std::size_t>(ki);
+            for (std::int32_t s = 0; s < sector_count_[k]; ++s)
+                patches_[static_cast<std::size_t>(patch_begin_[k] + s)] = fit_sector(k, s, options, scratch);
+            const auto row = vertex_faces_.row(k);
+            if (kind_[k] == SurfaceVertexKind::Smooth)
+                frame_[k] = patches_[static_cast<std::size_t>(patch_begin_[k])].frame;
+            else
+                frame_[k] = make_frame(points_[k], row.empty() ? Vec3{0, 0, 1} : fan_normal(k, row));
         }
     }
-}
-
-std::int32_t SurfaceModel::edge_index_of(std::int32_t a, std::int32_t b) const {
-    const std::array<std::int32_t, 2> e = a < b ? std::array<std::int32_t, 2>{a, b} : std::array<std::int32_t, 2>{b, a};
-    const auto it = std::lower_bound(edges_.begin(), edges_.end(), e);
-    return it != edges_.end() && *it == e ? static_cast<std::int32_t>(it - edges_.begin()) : -1;
 }
 
 // Patch P of (k, sector s) blends with itself and, for each face of the sector
@@ -262,7 +271,7 @@ void SurfaceModel::build_blend_sets() {
 // ---------------------------------------------------------------------------
 // Search structures
 
-void SurfaceModel::build_search() {
+void SurfaceModel::build_search(int threads) {
     const std::size_t n = points_.size();
     std::int32_t parts = 0;
     for (std::int32_t p : face_part_) parts = std::max(parts, p + 1);
@@ -283,11 +292,16 @@ void SurfaceModel::build_search() {
     // Certified radius: half the distance to the nearest member outside {v} and its one-ring.
     class_radius2_.assign(n, 0.0);
     all_radius2_.assign(n, 0.0);
-    for (std::size_t v = 0; v < n; ++v) {
+    const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
+    for (std::int64_t vv = 0; vv < count; ++vv) {
+        const auto v = static_cast<std::size_t>(vv);
         const auto vi = static_cast<std::int32_t>(v);
         auto outside = [&](std::int32_t i) { return i != vi && !is_neighbor(vi, i); };
-        const KdTree::Hit own = class_tree_[static_cast<std::size_t>(class_[v])].nearest(points_[v], outside);
         const KdTree::Hit any = all_tree_.nearest(points_[v], outside);
+        // The nearest outside vertex overall, when in v's class, is also the nearest of the class.
+        const bool same = any.index >= 0 && class_[static_cast<std::size_t>(any.index)] == class_[v];
+        const KdTree::Hit own = same ? any : class_tree_[static_cast<std::size_t>(class_[v])].nearest(points_[v], outside);
         class_radius2_[v] = 0.25 * own.dist2;  // infinity when nothing is outside
         all_radius2_[v] = 0.25 * any.dist2;
     }
@@ -318,11 +332,14 @@ std::int32_t SurfaceModel::nearest_original(const Vec3& x, std::int32_t hint, bo
     if (points_.empty()) return -1;
     if (hint < 0 || static_cast<std::size_t>(hint) >= points_.size()) return all_tree_.nearest(x).index;
     const std::int32_t cls = same_kind ? class_[static_cast<std::size_t>(hint)] : -1;
+    const KdTree& tree = cls >= 0 ? class_tree_[static_cast<std::size_t>(cls)] : all_tree_;
+    // A hint far from x would make a long walk: ask the tree.
+    const double far = kFarHint * (reach_[static_cast<std::size_t>(hint)] + scale_[static_cast<std::size_t>(hint)]);
+    if (norm2(x - points_[static_cast<std::size_t>(hint)]) > far * far) return tree.nearest(x).index;
     const std::int32_t c = walk_nearest(x, hint, cls);
     const double d2 = norm2(x - points_[static_cast<std::size_t>(c)]);
     const double r2 = cls >= 0 ? class_radius2_[static_cast<std::size_t>(c)] : all_radius2_[static_cast<std::size_t>(c)];
     if (d2 < r2) return c;
-    const KdTree& tree = cls >= 0 ? class_tree_[static_cast<std::size_t>(cls)] : all_tree_;
     return tree.nearest(x).index;
 }
 
@@ -388,7 +405,9 @@ Vec3 SurfaceModel::blend(std::int32_t patch, const Vec3& x, bool normal, double 
     double weights = 0;
     for (std::int32_t q : row) {
         const Patch& p = patches_[static_cast<std::size_t>(q)];
-        const double w = 1.0 / (norm2(x - p.frame.origin) * inv_h2 + kBlendEps);
+        const double d2 = norm2(x - p.frame.origin) * inv_h2;
+        if (d2 == 0 && q == patch) return normal ? patch_normal(p, x) : x;  // at the vertex: exact interpolation
+        const double w = 1.0 / (d2 + kBlendEps);
         // Points: accumulate offsets from x, so the own patch (offset 0) keeps x exactly at its vertex.
         const Vec3 value = normal ? patch_normal(p, x) : (q == patch ? Vec3{0, 0, 0} : patch_point(p, x) - x);
         sum = sum + w * value;
@@ -536,6 +555,10 @@ double SurfaceModel::curve_parameter(std::int32_t k, const Vec3& x) const {
             cur = next;
         }
     }
+    // Closed lines: the representative of t nearest k.
+    const auto line = static_cast<std::size_t>(line_[static_cast<std::size_t>(k)]);
+    const bool closed = line_closed_[line] && line_length_[line] > 0;
+    if (closed) best_t = std::remainder(best_t, line_length_[line]);
     // Refine on the curve: Gauss-Newton steps on |C(t) - x|^2, kept only while they help.
     double t = best_t;
     Vec3 c = curve_point(k, t);
@@ -557,6 +580,7 @@ double SurfaceModel::curve_parameter(std::int32_t k, const Vec3& x) const {
         c = c_new;
         d2 = d2_new;
     }
+    if (closed) return std::remainder(t, line_length_[line]);
     const CurveWalk w = walk_curve(k, t);
     return w.excess > 0 ? t - (t >= 0 ? 1.0 : -1.0) * w.excess : t;
 }

@@ -51,6 +51,7 @@
 // neighbours. Open lines end at Corners (t is clamped there); closed lines wrap.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -77,6 +78,7 @@ struct SurfaceModelOptions {
     bool refine_normals = true;
     /// Quadratic patches on the sectors of Feature/Corner vertices; false: tangent planes (paper, Fig. 6).
     bool sector_patches = true;
+    int threads = 0;  ///< threads for construction (patch fits, search radii); 0 = all. Results do not depend on it.
 };
 
 enum class SurfaceVertexKind : std::uint8_t {
@@ -133,7 +135,7 @@ public:
     /// Eq. 13: the point of the estimate above o_k + u t1 + v t2. The point x on
     /// k's own patch is blended with the points above x on the facing patches of
     /// k's one-ring, weights 1 / (|x - o_i|^2 / h_k^2 + 1e-20). surface_point(k, 0, 0)
-    /// is o_k (to rounding). For a Feature/Corner k the patch is that of the sector
+    /// is exactly o_k. For a Feature/Corner k the patch is that of the sector
     /// containing the direction (u, v) (projected fan); a vertex without faces
     /// gives the tangent plane. Accurate within about the one-ring of k.
     Vec3 surface_point(std::int32_t k, double u, double v) const;
@@ -162,7 +164,8 @@ public:
     /// vertices of the same surface part (faces connected across non-feature
     /// edges); Feature: those of the same feature line; Corner: all Corners.
     /// Otherwise (same_kind false, or hint out of range) all vertices count.
-    /// A greedy walk over the original one-ring graph from `hint` is accepted
+    /// A greedy walk over the original one-ring graph from `hint` (when x is within
+    /// 4 one-ring extents of it; else the tree answers directly) is accepted
     /// when certified (|x - o_c| below half the distance from o_c to the nearest
     /// class member outside its one-ring, which proves it nearest); otherwise an
     /// exact k-d tree query answers. Always returns the exact nearest member
@@ -199,7 +202,10 @@ private:
     void build_feature_lines();
     void build_frames_and_patches(const SurfaceModelOptions& options);
     void build_blend_sets();
-    void build_search();
+    void build_search(int threads);
+    struct FitScratch;  ///< per-thread buffers of fit_sector
+    Vec3 fan_normal(std::size_t k, std::span<const std::int32_t> fan) const;
+    Patch fit_sector(std::size_t k, std::int32_t s, const SurfaceModelOptions& options, FitScratch& scratch) const;
 
     // Evaluation helpers.
     Vec3 patch_point(const Patch& p, const Vec3& x) const;
@@ -217,7 +223,7 @@ private:
     double segment_length(std::int32_t k, int dir) const { return flen_[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(dir)]; }
     std::int32_t walk_nearest(const Vec3& x, std::int32_t start, std::int32_t cls) const;
     bool is_neighbor(std::int32_t a, std::int32_t b) const;
-    std::int32_t edge_index_of(std::int32_t a, std::int32_t b) const;  ///< -1 when not an edge
+    std::int32_t face_edge(std::int32_t f, std::int32_t a, std::int32_t b) const;  ///< edge id of (a, b) in face f, -1 if none
 
     std::vector<Vec3> points_;
     std::vector<std::int32_t> triangles_;   ///< as given
@@ -231,6 +237,7 @@ private:
     // Edges: sorted vertex pairs (a < b) with their faces.
     std::vector<std::array<std::int32_t, 2>> edges_;
     Csr edge_faces_;
+    std::vector<std::int32_t> face_edges_;  ///< 3 per face: edge id of (t[i], t[i+1]), -1 for degenerate faces
     std::vector<std::uint8_t> edge_feature_;
     std::vector<std::uint8_t> edge_seam_;
     std::vector<std::int32_t> feature_edges_;

@@ -37,7 +37,8 @@ check refuse-overwrite-alias 2 "$DMO" optimize "$T/in.off" -o "$T/./in.off"
 [ "$(sha256sum "$T/in.off")" = "$sum_before" ] || { echo "FAIL: input changed"; fails=$((fails + 1)); }
 
 check unwritable-output 4 "$DMO" optimize "$T/in.off" -o "$T/no/such/dir/out.off"
-check tet-slide-refused 2 "$DMO" optimize "$DATA/cube_tet.msh" -o "$T/c.msh" --boundary slide
+check surface-on-tets-refused 2 "$DMO" optimize "$DATA/cube_tet.msh" -o "$T/c.msh" --surface sphere:0,0,0,1
+check bad-surface-spec 2 "$DMO" optimize "$DATA/hemisphere.off" -o "$T/h.off" --surface torus:1
 
 # Optimise with a report; the report must be JSON with the documented keys.
 check optimize-report 0 "$DMO" optimize "$T/in.off" -o "$T/out.vtu" --report "$T/r.json" --iterations 5

@@ -211,7 +211,9 @@ TEST(Optimizer, RejectsBadOptionsAndMeshes) {
     Mesh q = test::jittered_square(3, 0.0, true);
     EXPECT_THROW(optimize(q, o), OptionError);
     Mesh t = test::jittered_tet_cube(2, 0.0);
-    EXPECT_THROW(optimize(t, OptimizeOptions{}), OptionError);  // slide not available on tets yet
+    OptimizeOptions given;
+    given.surface = std::make_shared<GivenSurface>(GivenSurface::sphere({0, 0, 0}, 1));
+    EXPECT_THROW(optimize(t, given), OptionError);  // a given surface is for surface meshes
     Mesh empty;
     EXPECT_THROW(optimize(empty, OptimizeOptions{}), InputError);
     Mesh nan = test::jittered_square(3, 0.0, false);

@@ -1,5 +1,6 @@
 #pragma once
 // Generated triangle surfaces for the surface-model and deviation tests.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -110,6 +111,41 @@ inline Surface open_cylinder(int segments, int rings, double r = 1.0, double hei
     for (int k = 0; k < rings; ++k)
         for (int i = 0; i < segments; ++i)
             s.triangles.insert(s.triangles.end(), {id(i, k), id(i + 1, k), id(i + 1, k + 1), id(i, k), id(i + 1, k + 1), id(i, k + 1)});
+    return s;
+}
+
+/// Closed cylinder: the open cylinder plus two caps made of `cap_rings`
+/// concentric rings (same `segments`) around a centre vertex, outward oriented.
+inline Surface capped_cylinder(int segments, int rings, int cap_rings, double r = 1.0, double height = 1.0) {
+    Surface s = open_cylinder(segments, rings, r, height);
+    for (int top = 0; top < 2; ++top) {
+        const double z = top ? height : 0.0;
+        const std::int32_t rim = top ? static_cast<std::int32_t>(rings * segments) : 0;
+        std::vector<std::int32_t> previous(static_cast<std::size_t>(segments));
+        for (int i = 0; i < segments; ++i) previous[static_cast<std::size_t>(i)] = rim + i;
+        for (int j = cap_rings - 1; j >= 0; --j) {
+            std::vector<std::int32_t> ring(static_cast<std::size_t>(segments));
+            if (j == 0) {
+                s.points.push_back({0, 0, z});
+                ring.assign(static_cast<std::size_t>(segments), static_cast<std::int32_t>(s.points.size() - 1));
+            } else {
+                for (int i = 0; i < segments; ++i) {
+                    const double phi = 2 * std::numbers::pi * (i + 0.5 * ((cap_rings - j) % 2)) / segments, rr = r * j / cap_rings;
+                    s.points.push_back({rr * std::cos(phi), rr * std::sin(phi), z});
+                    ring[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(s.points.size() - 1);
+                }
+            }
+            for (int i = 0; i < segments; ++i) {
+                const auto i0 = static_cast<std::size_t>(i), i1 = static_cast<std::size_t>((i + 1) % segments);
+                // Top cap faces +z: (outer i, outer i+1, inner) is ccw seen from above.
+                std::array<std::int32_t, 3> t0{previous[i0], previous[i1], ring[i1]}, t1{previous[i0], ring[i1], ring[i0]};
+                if (!top) std::swap(t0[1], t0[2]), std::swap(t1[1], t1[2]);
+                s.triangles.insert(s.triangles.end(), t0.begin(), t0.end());
+                if (j > 0) s.triangles.insert(s.triangles.end(), t1.begin(), t1.end());
+            }
+            previous = ring;
+        }
+    }
     return s;
 }
 

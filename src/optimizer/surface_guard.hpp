@@ -1,0 +1,82 @@
+#pragma once
+// Keeps sliding vertices close to the INPUT surface. The estimated surface
+// interpolates the input vertices, but a quadratic patch fitted on a coarse or
+// noisy one-ring can bend away from the input triangles a short distance from
+// its vertex; a candidate is admissible only if it lies within `tolerance`
+// times the local edge length of the input triangles around its nearest
+// original vertex (its two-ring of faces), and so must the midpoints of the
+// edges and the centroids of the surface triangles it would form with its
+// neighbours (flat triangles must not cut through the input's creases). This
+// bounds the Hausdorff distance between input and output surfaces by construction.
+#include <cstdint>
+#include <vector>
+
+#include "geometry/point_triangle.hpp"
+#include "mesh/topology.hpp"
+
+namespace dmo {
+
+class SurfaceGuard {
+public:
+    SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance)
+        : points_(points), triangles_(std::move(triangles)), tolerance_(tolerance) {
+        faces_ = build_topology(ElementType::Triangle, triangles_, points_.size()).vertex_elements;
+        limit2_.assign(points_.size(), 0.0);
+        for (std::size_t v = 0; v < points_.size(); ++v) {
+            double sum = 0;
+            int count = 0;
+            for (std::int32_t f : faces_.row(v))
+                for (int j = 0; j < 3; ++j) {
+                    const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + j];
+                    if (w != static_cast<std::int32_t>(v)) sum += norm(points_[w] - points_[v]), ++count;
+                }
+            const double h = count ? sum / count : 0.0;
+            limit2_[v] = (tolerance_ * h) * (tolerance_ * h);
+        }
+    }
+
+    /// True when vertex v may move to x: x and the edge midpoints and centroids
+    /// of v's surface triangles (with neighbours at `current` positions) lie near
+    /// the input faces around original vertex k.
+    bool admissible(std::int32_t k, std::int32_t v, const Vec3& x, const std::vector<Vec3>& current) const {
+        if (!near(k, x)) return false;
+        for (std::int32_t f : faces_.row(static_cast<std::size_t>(v))) {
+            const std::size_t i = 3 * static_cast<std::size_t>(f);
+            int slot = 0;
+            while (triangles_[i + slot] != v) ++slot;
+            const Vec3& a = current[triangles_[i + (slot + 1) % 3]];
+            const Vec3& b = current[triangles_[i + (slot + 2) % 3]];
+            if (!near(k, 0.5 * (x + a)) || !near(k, 0.5 * (x + b)) || !near(k, (1.0 / 3.0) * (x + a + b))) return false;
+        }
+        return true;
+    }
+
+    /// True when x lies within the tolerance of the input faces of the two-ring of original vertex k.
+    bool near(std::int32_t k, const Vec3& x) const {
+        const double limit2 = limit2_[static_cast<std::size_t>(k)];
+        for (std::int32_t f : faces_.row(static_cast<std::size_t>(k))) {
+            if (near_face(f, x, limit2)) return true;
+            for (int j = 0; j < 3; ++j) {
+                const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + j];
+                if (w == k) continue;
+                for (std::int32_t g : faces_.row(static_cast<std::size_t>(w)))
+                    if (near_face(g, x, limit2)) return true;
+            }
+        }
+        return false;
+    }
+
+private:
+    bool near_face(std::int32_t f, const Vec3& x, double limit2) const {
+        const std::size_t i = 3 * static_cast<std::size_t>(f);
+        return point_triangle_distance2(x, points_[triangles_[i]], points_[triangles_[i + 1]], points_[triangles_[i + 2]]) <= limit2;
+    }
+
+    std::vector<Vec3> points_;  ///< input positions (a copy: the mesh moves)
+    std::vector<std::int32_t> triangles_;
+    double tolerance_;
+    Csr faces_;
+    std::vector<double> limit2_;
+};
+
+}  // namespace dmo
