@@ -85,7 +85,8 @@ std::function<void(int, double, double)> progress_line(bool enabled) {
 struct OptimizeArgs {
     IoArgs io;
     std::string boundary, metric = "mean_ratio", report, surface;
-    int iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 5, max_recenters = 4;
+    double surface_tolerance = 0.05;
+    int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 5, max_recenters = 4;
     double tolerance = 1e-4, feature_angle = 40.0;
     bool quiet = false;
 };
@@ -104,6 +105,8 @@ int run_optimize(const OptimizeArgs& a) {
     o.stall_sweeps = a.stall_sweeps;
     o.max_recenters = a.max_recenters;
     o.feature_angle = a.feature_angle;
+    o.min_feature_edges = a.min_feature_edges;
+    o.surface_tolerance = a.surface_tolerance;
     o.threads = a.threads;
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);
     if (a.boundary.empty())
@@ -241,6 +244,11 @@ int main(int argc, char** argv) {
     optimize->add_option("--surface", opt.surface,
                          "Exact surface of a surface mesh: plane:px,py,pz,nx,ny,nz | sphere:cx,cy,cz,r | "
                          "cylinder:px,py,pz,ax,ay,az,r");
+    optimize->add_option("--surface-tolerance", opt.surface_tolerance,
+                         "Sliding vertices and their new faces stay within this fraction of the local edge length "
+                         "of the input surface (default 0.05)");
+    optimize->add_option("--min-feature-edges", opt.min_feature_edges,
+                         "Detected shallow feature groups with fewer edges are noise, not features (default 40)");
     optimize->add_option("--threads", opt.threads, "Worker threads (default 0 = all cores)");
     optimize->add_option("--format", opt.io.format, "Input format (default: from the extension and content)");
     add_output_options(optimize, opt.io);

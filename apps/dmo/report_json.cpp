@@ -28,6 +28,8 @@ nlohmann::json to_json(const OptimizeOptions& o) {
             {"boundary", o.boundary == BoundaryMode::Slide ? "slide" : "fixed"},
             {"feature_angle", o.feature_angle},
             {"surface_tolerance", o.surface_tolerance},
+            {"surface_tolerance_diagonal", o.surface_tolerance_diagonal},
+            {"min_feature_edges", o.min_feature_edges},
             {"surface", o.surface ? o.surface->description : "estimated"},
             {"threads", o.threads},
             {"active_set", o.active_set},

@@ -42,8 +42,14 @@ struct OptimizeOptions {
     std::shared_ptr<const GivenSurface> surface;
     /// Vertices sliding on an estimated surface stay within this fraction of the
     /// local edge length of the input triangles (bounds the Hausdorff distance).
-    double surface_tolerance = 0.02;
-    double feature_angle = 40.0;        ///< degrees; boundary turns above it are corners (fixed)
+    double surface_tolerance = 0.05;
+    /// ... and never farther than this fraction of the bounding-box diagonal.
+    double surface_tolerance_diagonal = 5e-4;
+    double feature_angle = 40.0;
+    /// Connected groups of detected feature edges with fewer edges than this, and
+    /// whose mean dihedral angle is below 1.5 x feature_angle, are treated as
+    /// tessellation noise, not features (user-tagged edges always count).
+    int min_feature_edges = 40;        ///< degrees; boundary turns above it are corners (fixed)
     int threads = 0;                    ///< worker threads; 0 = all hardware threads
     bool fast_path = true;              ///< algebraic mean-ratio kernels (tets, planar triangles); false = general path
     bool active_set = true;             ///< re-optimise only vertices whose one-ring moved (exact)

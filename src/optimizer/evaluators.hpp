@@ -20,12 +20,16 @@ public:
     }
 
     /// Gathers the incident elements of `v` from `topology` at the current `points`.
-    void gather(const Topology& topology, const std::vector<Vec3>& points, std::int32_t v, const Vec3& normal) {
-        normal_ = normal;
+    /// 2D elements are measured along `normal`, or, when `element_normals` is
+    /// given (surface meshes), along each element's own input normal.
+    void gather(const Topology& topology, const std::vector<Vec3>& points, std::int32_t v, const Vec3& normal,
+                const std::vector<Vec3>* element_normals = nullptr) {
         current_ = points[v];
         pts_.clear();
         slot_.clear();
+        normals_.clear();
         for (std::int32_t e : topology.vertex_elements.row(v)) {
+            normals_.push_back(element_normals ? (*element_normals)[static_cast<std::size_t>(e)] : normal);
             const std::int32_t* nodes = &topology.elements[static_cast<std::size_t>(e) * nodes_];
             for (int j = 0; j < nodes_; ++j) {
                 pts_.push_back(points[nodes[j]]);
@@ -42,7 +46,8 @@ public:
             std::copy_n(&pts_[e * nodes_], nodes_, p);
             p[slot_[e]] = x;
             const std::span<const Vec3> view(p, static_cast<std::size_t>(nodes_));
-            q = std::min(q, user_ && *user_ ? (*user_)(type_, view, normal_) : element_quality(metric_, type_, view, normal_));
+            const Vec3& n = normals_[e];
+            q = std::min(q, user_ && *user_ ? (*user_)(type_, view, n) : element_quality(metric_, type_, view, n));
         }
         return q;
     }
@@ -58,7 +63,7 @@ private:
     Metric metric_;
     const UserMetric* user_;
     int nodes_ = 3;
-    Vec3 normal_{0, 0, 1};
+    std::vector<Vec3> normals_;  ///< per gathered element
     Vec3 current_{};
     std::vector<Vec3> pts_;
     std::vector<int> slot_;

@@ -32,7 +32,11 @@ class FastMeanRatioEvaluator {
     };
 
 public:
-    void gather(const Topology& topology, const std::vector<Vec3>& points, std::int32_t v, const Vec3& normal) {
+    /// `element_normals` is accepted for interface compatibility; the fast path
+    /// serves tets and planar triangles, where one reference normal suffices.
+    void gather(const Topology& topology, const std::vector<Vec3>& points, std::int32_t v, const Vec3& normal,
+                const std::vector<Vec3>* element_normals = nullptr) {
+        (void)element_normals;
         origin_ = points[v];
         elements_.clear();
         const int nodes = topology.nodes;

@@ -36,6 +36,7 @@ void check_options(const OptimizeOptions& o) {
     if (o.threads < 0) throw OptionError("threads must not be negative");
     if (o.max_recenters < 0) throw OptionError("max_recenters must not be negative");
     if (!(o.surface_tolerance > 0)) throw OptionError("surface tolerance must be positive");
+    if (!(o.surface_tolerance_diagonal > 0)) throw OptionError("surface tolerance (diagonal) must be positive");
 }
 
 // Orthonormal in-plane axes with e1 x e2 = n; exact for axis-aligned planes.
@@ -58,6 +59,10 @@ struct Context {
     std::unique_ptr<SurfaceModel> model;  ///< estimated surface (surface meshes, sliding tet boundaries)
     std::vector<std::int32_t> nearest;    ///< per vertex: its nearest original vertex on the model
     std::unique_ptr<SurfaceGuard> guard;  ///< keeps sliding vertices near the input surface
+    /// Surface meshes: each element's input normal (in the internal orientation);
+    /// orientation (folding) is judged against it, not against a vertex normal
+    /// that averages across a crease.
+    std::vector<Vec3> element_normal;
 };
 
 std::vector<std::int32_t> oriented_elements(const Mesh& mesh, const MeshFrame& frame) {
@@ -65,6 +70,26 @@ std::vector<std::int32_t> oriented_elements(const Mesh& mesh, const MeshFrame& f
     if (frame.mirrored)  // normalise left-handed tets; connectivity in the mesh itself is untouched
         for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) std::swap(cells[e + 1], cells[e + 2]);
     return cells;
+}
+
+double bounding_diagonal(const std::vector<Vec3>& p) {
+    Vec3 lo = p.front(), hi = p.front();
+    for (const Vec3& x : p)
+        for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], x[i]), hi[i] = std::max(hi[i], x[i]);
+    return norm(hi - lo);
+}
+
+const std::vector<Vec3>* normals(const Context& c) { return c.element_normal.empty() ? nullptr : &c.element_normal; }
+
+// Unit normal of each 2D element at the input positions (quads: of the diagonals).
+std::vector<Vec3> input_element_normals(const Topology& t, const std::vector<Vec3>& p) {
+    std::vector<Vec3> n(t.element_count());
+    for (std::size_t e = 0; e < n.size(); ++e) {
+        const std::int32_t* el = &t.elements[e * static_cast<std::size_t>(t.nodes)];
+        n[e] = t.nodes == 4 ? normalized(cross(p[el[2]] - p[el[0]], p[el[3]] - p[el[1]]))
+                            : normalized(cross(p[el[1]] - p[el[0]], p[el[2]] - p[el[0]]));
+    }
+    return n;
 }
 
 template <int D>
@@ -125,7 +150,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
     const VertexRole role = c.roles.role[v];
     if (role == VertexRole::Surface && !c.options.surface) {
         const EstimatedSurfaceSpace space = estimated_surface_space(c, v);
-        eval.gather(c.topology, c.mesh.points, v, c.model->surface_normal(space.k, space.p0[0], space.p0[1]));
+        eval.gather(c.topology, c.mesh.points, v, c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
         if (!r.improved) return 0.0;
         c.mesh.points[v] = r.position;
@@ -140,7 +165,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
         space.guard = c.guard.get();
         space.current = &c.mesh.points;
         space.vertex = v;
-        eval.gather(c.topology, c.mesh.points, v, c.model->frame(v).normal);
+        eval.gather(c.topology, c.mesh.points, v, c.model->frame(v).normal, normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
         if (!r.improved) return 0.0;
         c.mesh.points[v] = r.position;
@@ -149,7 +174,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
     }
     if (role == VertexRole::Surface) {
         // Folding is measured against the surface normal at the vertex itself.
-        eval.gather(c.topology, c.mesh.points, v, c.options.surface->normal(before));
+        eval.gather(c.topology, c.mesh.points, v, c.options.surface->normal(before), normals(c));
         const auto r = search_vertex(given_surface_space(c, v), eval, c.search, scratch);
         if (!r.improved) return 0.0;
         c.mesh.points[v] = r.position;
@@ -176,12 +201,8 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
 
 // Normal that 2D element orientation is measured against: the plane's, or the
 // given surface's at the element centroid (so folds show as negative quality).
-Vec3 reference_normal(const Context& c, std::int32_t first_vertex, std::span<const Vec3> p) {
-    if (c.frame.planar || c.topology.type == ElementType::Tetrahedron) return c.frame.normal;
-    if (!c.options.surface) return c.model->frame(c.nearest[first_vertex]).normal;
-    Vec3 centroid{0, 0, 0};
-    for (const Vec3& x : p) centroid = centroid + (1.0 / static_cast<double>(p.size())) * x;
-    return c.options.surface->normal(c.options.surface->project(centroid));
+Vec3 reference_normal(const Context& c, std::size_t element) {
+    return c.element_normal.empty() ? c.frame.normal : c.element_normal[element];
 }
 
 std::vector<double> qualities(const Context& c) {
@@ -194,7 +215,7 @@ std::vector<double> qualities(const Context& c) {
         Vec3 p[4];
         for (int j = 0; j < k; ++j) p[j] = c.mesh.points[c.topology.elements[static_cast<std::size_t>(e) * k + j]];
         const std::span<const Vec3> view(p, static_cast<std::size_t>(k));
-        const Vec3 n = reference_normal(c, c.topology.elements[static_cast<std::size_t>(e) * k], view);
+        const Vec3 n = reference_normal(c, static_cast<std::size_t>(e));
         q[static_cast<std::size_t>(e)] =
             user ? (*user)(c.topology.type, view, n) : element_quality(c.options.metric, c.topology.type, view, n);
     }
@@ -233,7 +254,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     check_options(options);
     validate(mesh, "mesh");
     OptimizeReport report;
-    Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}};
+    Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}, {}};
     check_mesh(mesh, c.frame, options);
     c.topology = build_topology(c.frame.type, oriented_elements(mesh, c.frame), mesh.points.size());
     c.roles = assign_roles(mesh, c.topology, c.frame, options);
@@ -241,7 +262,8 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     const bool sliding_tets = c.frame.type == ElementType::Tetrahedron && options.boundary == BoundaryMode::Slide;
     if ((surface_mesh && !options.surface) || sliding_tets) {
         c.model = build_surface_model(mesh, c.topology, options);
-        c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), options.surface_tolerance);
+        c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), options.surface_tolerance,
+                                                 options.surface_tolerance_diagonal * bounding_diagonal(mesh.points));
         if (surface_mesh) orient_like_model(c.topology, *c.model);
         assign_surface_roles(c.topology, *c.model, options.boundary == BoundaryMode::Fixed, c.roles);
         attach_feature_polylines(mesh, *c.model, c.roles);
@@ -251,6 +273,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
             c.roles.warnings.push_back(std::to_string(c.model->counts().reoriented_faces) +
                                        " triangles are oriented against their neighbours; measured as reoriented");
     }
+    if (surface_mesh) c.element_normal = input_element_normals(c.topology, mesh.points);
     c.axes2 = plane_axes(c.frame.normal);
     c.search = {options.grid, options.depth, options.initial_scale, options.max_recenters};
     report.vertices = c.roles.counts;

@@ -8,6 +8,7 @@
 // edges and the centroids of the surface triangles it would form with its
 // neighbours (flat triangles must not cut through the input's creases). This
 // bounds the Hausdorff distance between input and output surfaces by construction.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -18,7 +19,9 @@ namespace dmo {
 
 class SurfaceGuard {
 public:
-    SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance)
+    /// `tolerance` is relative to the local edge length; `cap` is an absolute
+    /// bound (long CAD triangles would otherwise allow large deviations).
+    SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance, double cap)
         : points_(points), triangles_(std::move(triangles)), tolerance_(tolerance) {
         faces_ = build_topology(ElementType::Triangle, triangles_, points_.size()).vertex_elements;
         limit2_.assign(points_.size(), 0.0);
@@ -31,7 +34,8 @@ public:
                     if (w != static_cast<std::int32_t>(v)) sum += norm(points_[w] - points_[v]), ++count;
                 }
             const double h = count ? sum / count : 0.0;
-            limit2_[v] = (tolerance_ * h) * (tolerance_ * h);
+            const double limit = std::min(tolerance_ * h, cap);
+            limit2_[v] = limit * limit;
         }
     }
 

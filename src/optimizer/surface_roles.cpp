@@ -1,7 +1,13 @@
 #include "optimizer/surface_roles.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
+
+#include "dmo/metrics.hpp"
+#include "mesh/vec.hpp"
 
 namespace dmo {
 
@@ -29,6 +35,77 @@ std::vector<std::int32_t> reference_seams(const Mesh& mesh) {
     return out;
 }
 
+// Angle in degrees between the (consistently oriented) normals of the two faces
+// of each edge; edges without exactly two faces get 180. Edges next to a sliver
+// face (mean ratio < 0.3: its normal says little about the surface) get -1.
+std::map<std::pair<std::int32_t, std::int32_t>, double> dihedral_angles(const SurfaceModel& model) {
+    std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::int32_t>> faces;
+    const std::vector<std::int32_t>& t = model.triangles();
+    for (std::size_t f = 0; f < t.size() / 3; ++f)
+        for (int j = 0; j < 3; ++j) {
+            const std::int32_t a = t[3 * f + j], b = t[3 * f + (j + 1) % 3];
+            faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<std::int32_t>(f));
+        }
+    std::map<std::pair<std::int32_t, std::int32_t>, double> angle;
+    for (const auto& [edge, fs] : faces) {
+        if (fs.size() != 2) {
+            angle[edge] = 180.0;
+            continue;
+        }
+        Vec3 n[2];
+        bool sliver = false;
+        for (int i = 0; i < 2; ++i) {
+            n[i] = model.face_normal(fs[i]);
+            const std::int32_t* f = &t[3 * static_cast<std::size_t>(fs[i])];
+            const auto& p = model.points();
+            sliver = sliver || triangle_quality(Metric::MeanRatio, p[f[0]], p[f[1]], p[f[2]], n[i]) < 0.3;
+            if (model.face_reoriented(fs[i])) n[i] = -1.0 * n[i];
+        }
+        if (sliver) {
+            angle[edge] = -1.0;
+            continue;
+        }
+        angle[edge] = std::acos(std::clamp(dot(n[0], n[1]), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    }
+    return angle;
+}
+
+// Feature edges of connected feature groups that are significant: at least
+// `min_edges` edges, or creases sharper on average than `strong_angle` (a
+// short but real feature, e.g. the rim of a small hole); plus every user edge.
+std::vector<std::int32_t> significant_features(const SurfaceModel& model, const std::vector<std::int32_t>& user_edges,
+                                               int min_edges, double strong_angle) {
+    const std::vector<std::int32_t>& edges = model.feature_edges();
+    std::map<std::int32_t, std::int32_t> parent;  // union-find over feature vertices
+    auto find = [&](std::int32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    for (std::int32_t v : edges) parent.emplace(v, v);
+    for (std::size_t i = 0; i + 1 < edges.size(); i += 2) parent[find(edges[i])] = find(edges[i + 1]);
+    const auto angle = dihedral_angles(model);
+    struct Group {
+        int edges = 0, measured = 0;  ///< all edges; edges between well-shaped faces
+        double angle_sum = 0;         ///< over the measured edges
+    };
+    std::map<std::int32_t, Group> group;
+    for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
+        Group& g = group[find(edges[i])];
+        ++g.edges;
+        const auto it = angle.find({std::min(edges[i], edges[i + 1]), std::max(edges[i], edges[i + 1])});
+        const double a = it == angle.end() ? 180.0 : it->second;
+        if (a >= 0) ++g.measured, g.angle_sum += a;
+    }
+    std::vector<std::int32_t> kept;
+    for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
+        const Group& g = group[find(edges[i])];
+        const bool strong = g.measured > 0 && g.angle_sum / g.measured >= strong_angle;
+        if (g.edges >= min_edges || strong) kept.insert(kept.end(), {edges[i], edges[i + 1]});
+    }
+    kept.insert(kept.end(), user_edges.begin(), user_edges.end());
+    return kept;
+}
+
 }  // namespace
 
 std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topology& topology,
@@ -54,8 +131,17 @@ std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topolo
     SurfaceModelOptions so;
     so.feature_angle = options.feature_angle;
     so.corner_angle = options.feature_angle;
-    return std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, std::move(user_edges),
-                                          std::move(corners));
+    auto model = std::make_unique<SurfaceModel>(mesh.points, triangles, so, user_edges, corners);
+    if (options.min_feature_edges <= 1) return model;
+    // Second pass without the fragments: dihedral features are taken as found,
+    // except small, shallow connected groups, which on scanned or coarse organic
+    // meshes are tessellation noise; pinning them would freeze the worst
+    // elements. The surface guard keeps the geometry where such a crease is
+    // then smoothed over.
+    std::vector<std::int32_t> kept = significant_features(*model, user_edges, options.min_feature_edges, 1.5 * options.feature_angle);
+    if (kept.size() == model->feature_edges().size()) return model;
+    so.feature_angle = 180.0;  // only the kept edges (and boundary/non-manifold ones) are features
+    return std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, std::move(kept), std::move(corners));
 }
 
 void orient_like_model(Topology& topology, const SurfaceModel& model) {

@@ -83,7 +83,8 @@ TriangleDistance::TriangleDistance(const std::vector<Vec3>& points, const std::v
         const std::int32_t* t = &triangles[3 * f];
         if (degenerate_indices(t)) continue;
         slot_of_[f] = static_cast<std::int32_t>(tris_.size());
-        tris_.push_back({points[static_cast<std::size_t>(t[0])], points[static_cast<std::size_t>(t[1])], points[static_cast<std::size_t>(t[2])]});
+        tris_.push_back({points[static_cast<std::size_t>(t[0])], points[static_cast<std::size_t>(t[1])],
+                         points[static_cast<std::size_t>(t[2])]});
         ids_.push_back(static_cast<std::int32_t>(f));
     }
     if (tris_.empty()) return;
@@ -212,7 +213,8 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
     for (std::size_t f = 0; f < faces; ++f) {
         const std::int32_t* t = &tria[3 * f];
         if (degenerate_indices(t)) continue;
-        const Vec3 &a = pa[static_cast<std::size_t>(t[0])], &b = pa[static_cast<std::size_t>(t[1])], &c = pa[static_cast<std::size_t>(t[2])];
+        const Vec3 &a = pa[static_cast<std::size_t>(t[0])], &b = pa[static_cast<std::size_t>(t[1])],
+                   &c = pa[static_cast<std::size_t>(t[2])];
         area[f] = 0.5 * norm(cross(b - a, c - a));
         total += area[f];
         ++kept;
@@ -243,7 +245,8 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
             const std::int32_t r = subdivision[f];
             if (r == 0) continue;
             const std::int32_t* t = &tria[3 * f];
-            const Vec3 &a = pa[static_cast<std::size_t>(t[0])], &b = pa[static_cast<std::size_t>(t[1])], &c = pa[static_cast<std::size_t>(t[2])];
+            const Vec3 &a = pa[static_cast<std::size_t>(t[0])], &b = pa[static_cast<std::size_t>(t[1])],
+                       &c = pa[static_cast<std::size_t>(t[2])];
             const Vec3 e1 = b - a, e2 = c - a;
             std::size_t s = first[f];
             // Centroids of the r^2 sub-triangles: (i + 1/3, j + 1/3) / r and (i + 2/3, j + 2/3) / r.

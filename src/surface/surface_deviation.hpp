@@ -22,12 +22,12 @@ struct DeviationOptions {
 };
 
 struct SurfaceDeviation {
-    double max_distance = 0;   ///< max(max_a_to_b, max_b_to_a): the sampled two-sided Hausdorff distance
-    double mean_distance = 0;  ///< area-weighted mean over both surfaces
+    double max_distance = 0;                  ///< max(max_a_to_b, max_b_to_a): the sampled two-sided Hausdorff distance
+    double mean_distance = 0;                 ///< area-weighted mean over both surfaces
     double max_a_to_b = 0, max_b_to_a = 0;    ///< one-sided maxima (vertices and interior samples)
     double mean_a_to_b = 0, mean_b_to_a = 0;  ///< one-sided area-weighted means (interior samples)
-    double rms_distance = 0;   ///< area-weighted root mean square over both surfaces
-    std::size_t samples = 0;   ///< distance queries made (both sides)
+    double rms_distance = 0;                  ///< area-weighted root mean square over both surfaces
+    std::size_t samples = 0;                  ///< distance queries made (both sides)
 };
 
 /// Distances from samples of surface A (points pa, triangles tria, 3 indices

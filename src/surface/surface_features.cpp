@@ -76,7 +76,8 @@ std::int32_t SurfaceModel::face_edge(std::int32_t f, std::int32_t a, std::int32_
     const std::int32_t* t = &triangles_[3 * static_cast<std::size_t>(f)];
     for (int i = 0; i < 3; ++i) {
         const std::int32_t p = t[i], q = t[(i + 1) % 3];
-        if ((p == a && q == b) || (p == b && q == a)) return face_edges_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
+        if ((p == a && q == b) || (p == b && q == a))
+            return face_edges_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
     }
     return -1;
 }
@@ -247,13 +248,15 @@ void SurfaceModel::classify_vertices(const SurfaceModelOptions& options, const s
             const std::int32_t* t = &oriented_[3 * static_cast<std::size_t>(f)];
             same_face = same_face || ((t[0] == a || t[1] == a || t[2] == a) && (t[0] == b || t[1] == b || t[2] == b));
         }
-        const Vec3 in = points_[k] - points_[static_cast<std::size_t>(b)], out = points_[static_cast<std::size_t>(a)] - points_[k];
+        const Vec3 in = points_[k] - points_[static_cast<std::size_t>(b)],
+                   out = points_[static_cast<std::size_t>(a)] - points_[k];
         const double li = norm(in), lo = norm(out);
         const bool straight_enough = li > 0 && lo > 0 && dot(in, out) >= cos_turn * li * lo;
         if (!same_face && straight_enough) kind_[k] = SurfaceVertexKind::Feature;
     }
     for (std::int32_t c : user_corners) {
-        if (c < 0 || static_cast<std::size_t>(c) >= n) throw InputError("surface model: user corner " + std::to_string(c) + " out of range");
+        if (c < 0 || static_cast<std::size_t>(c) >= n)
+            throw InputError("surface model: user corner " + std::to_string(c) + " out of range");
         kind_[static_cast<std::size_t>(c)] = SurfaceVertexKind::Corner;
     }
     if (options.freeze_feature_faces) {

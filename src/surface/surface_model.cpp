@@ -27,7 +27,8 @@ void validate_input(const std::vector<Vec3>& points, const std::vector<std::int3
     if (triangles.size() % 3 != 0) throw InputError("surface model: triangle index count is not a multiple of 3");
     for (std::size_t i = 0; i < points.size(); ++i)
         for (double c : points[i])
-            if (!std::isfinite(c)) throw InputError("surface model: vertex " + std::to_string(i) + " has a non-finite coordinate");
+            if (!std::isfinite(c))
+                throw InputError("surface model: vertex " + std::to_string(i) + " has a non-finite coordinate");
     const auto n = static_cast<std::int64_t>(points.size());
     for (std::size_t i = 0; i < triangles.size(); ++i)
         if (triangles[i] < 0 || triangles[i] >= n)
@@ -57,7 +58,8 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
     vertex_faces_.offsets.assign(n + 1, 0);
     for (std::size_t f = 0; f < faces; ++f)
         if (!degenerate_[f])
-            for (int i = 0; i < 3; ++i) ++vertex_faces_.offsets[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)]) + 1];
+            for (int i = 0; i < 3; ++i)
+                ++vertex_faces_.offsets[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)]) + 1];
     for (std::size_t v = 0; v < n; ++v) vertex_faces_.offsets[v + 1] += vertex_faces_.offsets[v];
     vertex_faces_.items.resize(static_cast<std::size_t>(vertex_faces_.offsets[n]));
     {
@@ -65,7 +67,8 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
         for (std::size_t f = 0; f < faces; ++f)
             if (!degenerate_[f])
                 for (int i = 0; i < 3; ++i)
-                    vertex_faces_.items[static_cast<std::size_t>(fill[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)])]++)] =
+                    vertex_faces_.items[static_cast<std::size_t>(
+                        fill[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)])]++)] =
                         static_cast<std::int32_t>(f);
     }
     std::vector<std::int32_t> ring;
@@ -87,7 +90,8 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
     face_unit_.assign(faces, Vec3{0, 0, 0});
     for (std::size_t f = 0; f < faces; ++f) {
         if (degenerate_[f]) continue;
-        const Vec3 &a = points_[static_cast<std::size_t>(oriented_[3 * f])], &b = points_[static_cast<std::size_t>(oriented_[3 * f + 1])],
+        const Vec3 &a = points_[static_cast<std::size_t>(oriented_[3 * f])],
+                   &b = points_[static_cast<std::size_t>(oriented_[3 * f + 1])],
                    &c = points_[static_cast<std::size_t>(oriented_[3 * f + 2])];
         face_unit_[f] = normalized(cross(b - a, c - a));
     }
@@ -182,7 +186,8 @@ SurfaceModel::Patch SurfaceModel::fit_sector(std::size_t k, std::int32_t s, cons
         if (e < 0 || edge_feature_[static_cast<std::size_t>(e)]) continue;
         for (std::int32_t g : edge_faces_.row(static_cast<std::size_t>(e)))
             if (g != f)
-                for (int j = 0; j < 3; ++j) w.ring2.push_back(oriented_[3 * static_cast<std::size_t>(g) + static_cast<std::size_t>(j)]);
+                for (int j = 0; j < 3; ++j)
+                    w.ring2.push_back(oriented_[3 * static_cast<std::size_t>(g) + static_cast<std::size_t>(j)]);
     }
     std::sort(w.ring.begin(), w.ring.end());
     w.ring.erase(std::unique(w.ring.begin(), w.ring.end()), w.ring.end());
@@ -385,7 +390,8 @@ std::int32_t SurfaceModel::patch_for_direction(std::int32_t k, double u, double 
     for (std::size_t i = 0; i < row.size(); ++i) {
         std::int32_t a, b;
         corner_of(&oriented_[3 * static_cast<std::size_t>(row[i])], k, a, b);
-        const auto pa = parameters(k, points_[static_cast<std::size_t>(a)]), pb = parameters(k, points_[static_cast<std::size_t>(b)]);
+        const auto pa = parameters(k, points_[static_cast<std::size_t>(a)]),
+                   pb = parameters(k, points_[static_cast<std::size_t>(b)]);
         if (cross2(pa[0], pa[1], pb[0], pb[1]) > 0 && cross2(pa[0], pa[1], u, v) >= 0 && cross2(u, v, pb[0], pb[1]) >= 0)
             return patch_begin_[ks] + slot_sector_[base + i];
         const double la = std::hypot(pa[0], pa[1]), lb = std::hypot(pb[0], pb[1]);
@@ -446,8 +452,10 @@ Vec3 SurfaceModel::project(const Vec3& x, std::int32_t hint) const {
             const auto uv = parameters(k, x);
             return surface_point(k, uv[0], uv[1]);
         }
-        case SurfaceVertexKind::Feature: return curve_point(k, curve_parameter(k, x));
-        default: return points_[static_cast<std::size_t>(k)];
+        case SurfaceVertexKind::Feature:
+            return curve_point(k, curve_parameter(k, x));
+        default:
+            return points_[static_cast<std::size_t>(k)];
     }
 }
 

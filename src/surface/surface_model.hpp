@@ -94,14 +94,14 @@ struct Frame {
 
 struct SurfaceModelCounts {
     std::size_t smooth = 0, feature = 0, corner = 0;  ///< vertices by kind
-    std::size_t feature_edges = 0;      ///< all feature edges
-    std::size_t boundary_edges = 0;     ///< edges with one face
-    std::size_t non_manifold_edges = 0; ///< edges with more than two faces
-    std::size_t seam_edges = 0;         ///< manifold edges that could not be oriented consistently
-    std::size_t user_edges_ignored = 0; ///< user feature edges that are not edges of the triangulation
-    std::size_t reoriented_faces = 0;   ///< input triangles flipped internally for a consistent orientation
-    std::size_t degenerate_faces = 0;   ///< triangles with a repeated vertex (ignored)
-    std::size_t feature_lines = 0;      ///< chains of Feature vertices (open ones end at Corners)
+    std::size_t feature_edges = 0;                    ///< all feature edges
+    std::size_t boundary_edges = 0;                   ///< edges with one face
+    std::size_t non_manifold_edges = 0;               ///< edges with more than two faces
+    std::size_t seam_edges = 0;                       ///< manifold edges that could not be oriented consistently
+    std::size_t user_edges_ignored = 0;               ///< user feature edges that are not edges of the triangulation
+    std::size_t reoriented_faces = 0;                 ///< input triangles flipped internally for a consistent orientation
+    std::size_t degenerate_faces = 0;                 ///< triangles with a repeated vertex (ignored)
+    std::size_t feature_lines = 0;                    ///< chains of Feature vertices (open ones end at Corners)
 };
 
 class SurfaceModel {
@@ -157,7 +157,9 @@ public:
     /// up to rounding. Keeps walks short when a vertex has slid far.
     std::pair<std::int32_t, double> curve_rebase(std::int32_t k, double t) const;
     /// Feature neighbour i (0 forward, 1 backward) of a Feature vertex; -1 otherwise.
-    std::int32_t feature_neighbor(std::int32_t k, int i) const { return fnb_[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(i)]; }
+    std::int32_t feature_neighbor(std::int32_t k, int i) const {
+        return fnb_[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(i)];
+    }
 
     /// The original vertex nearest to x (ties: lowest index). With same_kind and a
     /// valid hint, only vertices of the hint's class count: Smooth: the Smooth
@@ -220,7 +222,9 @@ private:
         double excess = 0;       ///< |t| beyond a Corner end (clamped away)
     };
     CurveWalk walk_curve(std::int32_t k, double t) const;
-    double segment_length(std::int32_t k, int dir) const { return flen_[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(dir)]; }
+    double segment_length(std::int32_t k, int dir) const {
+        return flen_[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(dir)];
+    }
     std::int32_t walk_nearest(const Vec3& x, std::int32_t start, std::int32_t cls) const;
     bool is_neighbor(std::int32_t a, std::int32_t b) const;
     std::int32_t face_edge(std::int32_t f, std::int32_t a, std::int32_t b) const;  ///< edge id of (a, b) in face f, -1 if none
@@ -257,16 +261,16 @@ private:
     Csr blend_;  ///< per patch: the patches it blends with (itself first)
 
     // Feature lines.
-    std::vector<std::int32_t> fnb_;     ///< 2 per vertex: feature neighbours (forward, backward), -1 when not Feature
-    std::vector<double> flen_;          ///< 2 per vertex: chord length to each feature neighbour
-    std::vector<CurveCoeffs> curve_;    ///< per vertex (Feature only)
-    std::vector<std::int32_t> line_;    ///< per vertex: feature line id, -1 when not Feature
+    std::vector<std::int32_t> fnb_;   ///< 2 per vertex: feature neighbours (forward, backward), -1 when not Feature
+    std::vector<double> flen_;        ///< 2 per vertex: chord length to each feature neighbour
+    std::vector<CurveCoeffs> curve_;  ///< per vertex (Feature only)
+    std::vector<std::int32_t> line_;  ///< per vertex: feature line id, -1 when not Feature
     std::vector<std::uint8_t> line_closed_;
     std::vector<double> line_length_;
 
     // Nearest-vertex search.
-    std::vector<std::int32_t> class_;   ///< per vertex: search class
-    std::vector<KdTree> class_tree_;    ///< per class
+    std::vector<std::int32_t> class_;  ///< per vertex: search class
+    std::vector<KdTree> class_tree_;   ///< per class
     KdTree all_tree_;
     std::vector<double> class_radius2_, all_radius2_;  ///< per vertex: squared certified radius
 

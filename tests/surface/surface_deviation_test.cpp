@@ -25,7 +25,8 @@ SurfaceDeviation deviation(const Surface& a, const Surface& b, DeviationOptions 
 double min_face_distance(const Surface& s) {
     double d = std::numeric_limits<double>::infinity();
     for (std::size_t f = 0; f < s.triangles.size(); f += 3) {
-        const Vec3 &a = s.points[static_cast<std::size_t>(s.triangles[f])], &b = s.points[static_cast<std::size_t>(s.triangles[f + 1])],
+        const Vec3 &a = s.points[static_cast<std::size_t>(s.triangles[f])],
+                   &b = s.points[static_cast<std::size_t>(s.triangles[f + 1])],
                    &c = s.points[static_cast<std::size_t>(s.triangles[f + 2])];
         d = std::min(d, dot(a, normalized(cross(b - a, c - a))));
     }

@@ -24,10 +24,10 @@ struct Surface {
 inline Surface icosphere(int level, double radius = 1.0) {
     Surface s;
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-    s.points = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    s.triangles = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8,
-                   3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+    s.points = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+    s.triangles = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,  11, 10, 2,  10, 7, 6, 7, 1, 8,
+                   3, 9,  4, 3, 4, 2, 3, 2, 6, 3, 6, 8,  3, 8,  9,  4, 9, 5, 2, 4,  11, 6,  2,  10, 8,  6, 7, 9, 8, 1};
     for (auto& p : s.points) p = normalized(p);
     for (int l = 0; l < level; ++l) {
         std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> mid;
@@ -110,7 +110,8 @@ inline Surface open_cylinder(int segments, int rings, double r = 1.0, double hei
     auto id = [&](int i, int k) { return static_cast<std::int32_t>(k * segments + (i % segments)); };
     for (int k = 0; k < rings; ++k)
         for (int i = 0; i < segments; ++i)
-            s.triangles.insert(s.triangles.end(), {id(i, k), id(i + 1, k), id(i + 1, k + 1), id(i, k), id(i + 1, k + 1), id(i, k + 1)});
+            s.triangles.insert(s.triangles.end(),
+                               {id(i, k), id(i + 1, k), id(i + 1, k + 1), id(i, k), id(i + 1, k + 1), id(i, k + 1)});
     return s;
 }
 
@@ -130,7 +131,8 @@ inline Surface capped_cylinder(int segments, int rings, int cap_rings, double r 
                 ring.assign(static_cast<std::size_t>(segments), static_cast<std::int32_t>(s.points.size() - 1));
             } else {
                 for (int i = 0; i < segments; ++i) {
-                    const double phi = 2 * std::numbers::pi * (i + 0.5 * ((cap_rings - j) % 2)) / segments, rr = r * j / cap_rings;
+                    const double phi = 2 * std::numbers::pi * (i + 0.5 * ((cap_rings - j) % 2)) / segments,
+                                 rr = r * j / cap_rings;
                     s.points.push_back({rr * std::cos(phi), rr * std::sin(phi), z});
                     ring[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(s.points.size() - 1);
                 }
@@ -157,7 +159,8 @@ inline Surface flat_grid(int n, double size, double z) {
     auto id = [&](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-            s.triangles.insert(s.triangles.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+            s.triangles.insert(s.triangles.end(),
+                               {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     return s;
 }
 

@@ -103,18 +103,26 @@ TEST(SurfaceModel, SphereNormalsFollowTheSurface) {
 TEST(SurfaceModel, NeighbouringPatchesAgree) {
     const SurfaceModel m = model_of(test::icosphere(4));
     const double h = mean_edge(m);
-    double worst = 0;
+    // gap: a point of k's estimate, re-evaluated from j, moves by the surfaces' disagreement.
+    // offset: the same world point q maps to slightly different surface points from k and j
+    // (vertical projection along different normals), a parametrisation difference ~ h^3.
+    double gap = 0, offset = 0;
     for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k)
         for (std::int32_t j = 0; j < static_cast<std::int32_t>(m.vertex_count()); ++j) {
             if (j == k || norm(m.frame(j).origin - m.frame(k).origin) > 1.2 * h) continue;
             for (double s : {0.25, 0.5}) {
                 const Vec3 q = (1 - s) * m.frame(k).origin + s * m.frame(j).origin;  // chord point, off the surface
                 const auto uk = m.parameters(k, q), uj = m.parameters(j, q);
-                worst = std::max(worst, norm(m.surface_point(k, uk[0], uk[1]) - m.surface_point(j, uj[0], uj[1])));
+                const Vec3 pk = m.surface_point(k, uk[0], uk[1]);
+                offset = std::max(offset, norm(pk - m.surface_point(j, uj[0], uj[1])));
+                const auto back = m.parameters(j, pk);
+                gap = std::max(gap, norm(pk - m.surface_point(j, back[0], back[1])));
             }
         }
-    std::printf("[ sphere ] level 4 disagreement between neighbouring estimates %.3e (%.2e h)\n", worst, worst / h);
-    EXPECT_LT(worst, 1e-3 * h);
+    std::printf("[ sphere ] level 4 neighbouring estimates: surface gap %.3e (%.2e h), parametrisation offset %.3e (%.2e h)\n",
+                gap, gap / h, offset, offset / h);
+    EXPECT_LT(gap, 5e-5 * h);
+    EXPECT_LT(offset, 2e-3 * h);
 }
 
 TEST(SurfaceModel, EstimateIsContinuousInParameters) {
@@ -143,9 +151,10 @@ TEST(SurfaceModel, JitteredSphereStaysAccurateAndRefinedNormalsHelp) {
         n_ang = std::max(n_ang, norm(angle.frame(k).normal - truth));
     }
     const double e_ref = sphere_error(refined, 0.5), e_ang = sphere_error(angle, 0.5);
-    std::printf("[ jittered sphere ] h %.4f  normal error: jet %.3e angle-weighted %.3e;  surface error at 0.5 reach: jet %.3e "
-                "angle-weighted %.3e\n",
-                h, n_ref, n_ang, e_ref, e_ang);
+    std::printf(
+        "[ jittered sphere ] h %.4f  normal error: jet %.3e angle-weighted %.3e;  surface error at 0.5 reach: jet %.3e "
+        "angle-weighted %.3e\n",
+        h, n_ref, n_ang, e_ref, e_ang);
     EXPECT_LT(n_ref, n_ang);
     EXPECT_LT(e_ref, e_ang);
     EXPECT_LT(e_ref, 0.1 * h * h * h);
@@ -175,8 +184,9 @@ TEST(FeatureDetection, CubeKinds) {
         const Vec3& p = m.frame(k).origin;
         int on_side = 0;
         for (double c : p) on_side += c == 0.0 || c == 1.0;
-        const SurfaceVertexKind expected =
-            on_side == 3 ? SurfaceVertexKind::Corner : on_side == 2 ? SurfaceVertexKind::Feature : SurfaceVertexKind::Smooth;
+        const SurfaceVertexKind expected = on_side == 3   ? SurfaceVertexKind::Corner
+                                           : on_side == 2 ? SurfaceVertexKind::Feature
+                                                          : SurfaceVertexKind::Smooth;
         EXPECT_EQ(m.kind(k), expected) << "vertex " << k;
         corners += on_side == 3;
         features += on_side == 2;
@@ -199,7 +209,8 @@ TEST(FeatureDetection, PaperRuleFreezesFacesOfFeatureVertices) {
     std::size_t frozen_faces = 0;
     for (std::size_t f = 0; f < s.triangles.size(); f += 3) {
         bool all = true;
-        for (int i = 0; i < 3; ++i) all = all && base.kind(s.triangles[f + static_cast<std::size_t>(i)]) != SurfaceVertexKind::Smooth;
+        for (int i = 0; i < 3; ++i)
+            all = all && base.kind(s.triangles[f + static_cast<std::size_t>(i)]) != SurfaceVertexKind::Smooth;
         if (!all) continue;
         ++frozen_faces;
         for (int i = 0; i < 3; ++i) EXPECT_EQ(m.kind(s.triangles[f + static_cast<std::size_t>(i)]), SurfaceVertexKind::Corner);
@@ -462,7 +473,8 @@ TEST(SurfaceModel, NearestOriginalOnThinPlate) {
     const auto offset = static_cast<std::int32_t>(a.points.size());
     s.points.insert(s.points.end(), b.points.begin(), b.points.end());
     for (std::size_t i = 0; i < b.triangles.size(); i += 3)
-        s.triangles.insert(s.triangles.end(), {b.triangles[i] + offset, b.triangles[i + 1] + offset, b.triangles[i + 2] + offset});
+        s.triangles.insert(s.triangles.end(),
+                           {b.triangles[i] + offset, b.triangles[i + 1] + offset, b.triangles[i + 2] + offset});
     const SurfaceModel m = model_of(s);
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(0.0, 1.0), z(-0.002, 0.012);
@@ -542,7 +554,8 @@ TEST(FeatureDetection, InconsistentOrientationIsRepaired) {
     EXPECT_EQ(m.counts().feature_edges, 0u);
     EXPECT_EQ(m.counts().seam_edges, 0u);
     EXPECT_EQ(m.counts().reoriented_faces, (s.triangles.size() / 3 + 6) / 7);
-    for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) EXPECT_GT(dot(m.frame(k).normal, m.frame(k).origin), 0.99);
+    for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k)
+        EXPECT_GT(dot(m.frame(k).normal, m.frame(k).origin), 0.99);
     for (std::int32_t f = 0; f < static_cast<std::int32_t>(s.triangles.size() / 3); ++f) {
         const Vec3& a = s.points[static_cast<std::size_t>(s.triangles[3 * static_cast<std::size_t>(f)])];
         EXPECT_EQ(dot(m.face_normal(f), a) > 0, !m.face_reoriented(f));
@@ -553,6 +566,28 @@ TEST(FeatureDetection, InconsistentOrientationIsRepaired) {
     const SurfaceModel mi = model_of(inside);
     EXPECT_EQ(mi.counts().reoriented_faces, 0u);
     EXPECT_LT(dot(mi.frame(0).normal, mi.frame(0).origin), 0);
+}
+
+TEST(FeatureDetection, MoebiusStripHasASeam) {
+    const int n = 40;
+    Surface s;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < 2; ++j) {
+            const double phi = 2 * std::numbers::pi * i / n, w = 0.3 * (2 * j - 1);
+            const Vec3 radial{std::cos(phi), std::sin(phi), 0};
+            const Vec3 across = std::cos(phi / 2) * radial + Vec3{0, 0, std::sin(phi / 2)};
+            s.points.push_back(Vec3{std::cos(phi), std::sin(phi), 0} + w * across);
+        }
+    for (int i = 0; i < n; ++i) {
+        const std::int32_t a0 = 2 * i, a1 = 2 * i + 1;
+        // The last column meets the first with the sides swapped.
+        const std::int32_t b0 = i + 1 < n ? 2 * (i + 1) : 1, b1 = i + 1 < n ? 2 * (i + 1) + 1 : 0;
+        s.triangles.insert(s.triangles.end(), {a0, b0, b1, a0, b1, a1});
+    }
+    const SurfaceModel m = model_of(s);
+    EXPECT_EQ(m.counts().seam_edges, 1u);
+    EXPECT_EQ(m.counts().boundary_edges, 2u * n);
+    expect_finite_everywhere(m);
 }
 
 TEST(FeatureDetection, NonManifoldAndUserTags) {
@@ -596,6 +631,20 @@ TEST(SurfaceModel, ConstQueriesAreThreadSafeAndDeterministic) {
     EXPECT_EQ(serial, parallel);
     const SurfaceModel again = model_of(test::cube_surface(6));
     for (std::int32_t k = 0; k < n; ++k) EXPECT_EQ(again.surface_point(k, 0.01, 0.02), m.surface_point(k, 0.01, 0.02));
+}
+
+TEST(SurfaceModel, ConstructionDoesNotDependOnThreadCount) {
+    Surface s = test::icosphere(4);
+    test::jitter_on_sphere(s, 0.25, 0.075);
+    SurfaceModelOptions one, three;
+    one.threads = 1;
+    three.threads = 3;
+    const SurfaceModel a = model_of(s, one), b = model_of(s, three);
+    for (std::int32_t k = 0; k < static_cast<std::int32_t>(a.vertex_count()); ++k) {
+        EXPECT_EQ(a.frame(k).normal, b.frame(k).normal);
+        EXPECT_EQ(a.surface_point(k, 0.02, -0.01), b.surface_point(k, 0.02, -0.01));
+        EXPECT_EQ(a.nearest_original({0.3, 0.3, 0.9}, k), b.nearest_original({0.3, 0.3, 0.9}, k));
+    }
 }
 
 }  // namespace
