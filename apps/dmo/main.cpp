@@ -15,6 +15,7 @@
 #include <numeric>
 
 #include "dmo/error.hpp"
+#include "dmo/geometry.hpp"
 #include "dmo/io.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
@@ -119,12 +120,14 @@ int run_optimize(const OptimizeArgs& a) {
     o.progress = progress_line(!a.quiet);
 
     const std::vector<double> q_before = dmo::element_qualities(mesh, frame, o.metric);
+    const dmo::Mesh input = mesh;
     const dmo::OptimizeReport r = dmo::optimize(mesh, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (o.progress) std::fprintf(stderr, "\n");
     const std::vector<double> q_after = dmo::element_qualities(mesh, frame, o.metric);
     const dmo::QualityStats before = dmo::summarize(q_before, a.histogram), after = dmo::summarize(q_after, a.histogram);
 
+    const dmo::GeometryChange geometry = dmo::compare_geometry(input, mesh);
     dmo::WriteOptions w = wopt;
     w.cell_quality = q_after;
     w.cell_quality_name = dmo::metric_name(o.metric);
@@ -143,7 +146,11 @@ int run_optimize(const OptimizeArgs& a) {
         fmt::print("{} sweeps ({}), {} vertex updates in {:.3f} s ({:.0f} updates/s), {} threads\n", r.iterations,
                    r.stop_reason, r.vertex_updates, seconds,
                    seconds > 0 ? static_cast<double>(r.vertex_updates) / seconds : 0.0, r.threads);
-        fmt::print("wrote {}\n", a.io.output);
+        fmt::print("geometry: Hausdorff distance {:.3g}, mean distance {:.3g} (of the bounding-box diagonal)",
+                   geometry.hausdorff_relative(), geometry.mean_relative());
+        if (geometry.relative_volume)
+            fmt::print(", {} change {:+.4f} %", frame.planar ? "area" : "volume", 100.0 * (*geometry.relative_volume - 1.0));
+        fmt::print("\nwrote {}\n", a.io.output);
     }
     if (!a.report.empty()) {
         nlohmann::json j = dmo::cli::to_json(r);
@@ -154,6 +161,11 @@ int run_optimize(const OptimizeArgs& a) {
         j["before"] = dmo::cli::to_json(before);
         j["after"] = dmo::cli::to_json(after);
         j["options"] = dmo::cli::to_json(o);
+        j["geometry"] = {{"hausdorff_relative", geometry.hausdorff_relative()},
+                         {"mean_distance_relative", geometry.mean_relative()},
+                         {"max_vertex_move_relative", geometry.diagonal > 0 ? geometry.max_vertex_move / geometry.diagonal : 0.0},
+                         {"bounding_box_diagonal", geometry.diagonal}};
+        if (geometry.relative_volume) j["geometry"]["relative_volume"] = *geometry.relative_volume;
         j["timing"] = {{"seconds", seconds},
                        {"optimizer_seconds", r.seconds},
                        {"vertex_updates", r.vertex_updates},

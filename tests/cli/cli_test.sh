@@ -46,7 +46,7 @@ if command -v python3 >/dev/null; then
     python3 - "$T/r.json" <<'PY' || fails=$((fails + 1))
 import json, sys
 r = json.load(open(sys.argv[1]))
-for key in ("before", "after", "iterations", "options", "timing"):
+for key in ("before", "after", "iterations", "options", "timing", "geometry"):
     assert key in r, key
 for key in ("min", "mean", "percentiles", "inverted", "histogram"):
     assert key in r["before"] and key in r["after"], key

@@ -1,0 +1,24 @@
+#pragma once
+// How much an optimisation changed the geometry: the two-sided distance
+// between the input and output surfaces (the boundary faces of a tet mesh, or
+// the surface mesh itself) and the volume change.
+#include <optional>
+
+#include "dmo/mesh.hpp"
+
+namespace dmo {
+
+struct GeometryChange {
+    double diagonal = 0;                     ///< bounding-box diagonal of the input
+    double hausdorff = 0;                    ///< sampled two-sided Hausdorff distance, absolute
+    double mean_distance = 0;                ///< area-weighted mean distance, absolute
+    double max_vertex_move = 0;              ///< largest vertex displacement, absolute
+    std::optional<double> relative_volume;   ///< output / input volume (tets, closed planar or surface meshes)
+    double hausdorff_relative() const { return diagonal > 0 ? hausdorff / diagonal : 0.0; }
+    double mean_relative() const { return diagonal > 0 ? mean_distance / diagonal : 0.0; }
+};
+
+/// Compares `after` (same connectivity, moved vertices) with `before`.
+GeometryChange compare_geometry(const Mesh& before, const Mesh& after);
+
+}  // namespace dmo

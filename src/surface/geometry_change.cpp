@@ -1,0 +1,76 @@
+#include "dmo/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dmo/quality.hpp"
+#include "mesh/topology.hpp"
+#include "mesh/vec.hpp"
+#include "surface/surface_deviation.hpp"
+
+namespace dmo {
+namespace {
+
+// The surface triangles of a mesh: tet boundary faces, or the 2D elements (quads split).
+std::vector<std::int32_t> surface_triangles(const Mesh& mesh, const MeshFrame& frame, const Topology& t) {
+    if (frame.type == ElementType::Tetrahedron) return t.boundary_facets;
+    if (frame.type == ElementType::Triangle) return t.elements;
+    std::vector<std::int32_t> tris;
+    for (std::size_t e = 0; e < t.element_count(); ++e) {
+        const std::int32_t* q = &t.elements[4 * e];
+        tris.insert(tris.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+    }
+    (void)mesh;
+    return tris;
+}
+
+double tet_volume(const std::vector<Vec3>& p, const std::vector<std::int32_t>& tets) {
+    double six = 0;
+    for (std::size_t e = 0; e + 4 <= tets.size(); e += 4)
+        six += det3(p[tets[e + 1]] - p[tets[e]], p[tets[e + 2]] - p[tets[e]], p[tets[e + 3]] - p[tets[e]]);
+    return six / 6.0;
+}
+
+double signed_area(const std::vector<Vec3>& p, const std::vector<std::int32_t>& tris, const Vec3& n) {
+    double a = 0;
+    for (std::size_t e = 0; e + 3 <= tris.size(); e += 3) a += 0.5 * dot(cross(p[tris[e + 1]] - p[tris[e]], p[tris[e + 2]] - p[tris[e]]), n);
+    return a;
+}
+
+}  // namespace
+
+GeometryChange compare_geometry(const Mesh& before, const Mesh& after) {
+    GeometryChange g;
+    const MeshFrame frame = detect_frame(before);
+    std::vector<std::int32_t> cells = before.elements_of(frame.type);
+    if (frame.mirrored)
+        for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) std::swap(cells[e + 1], cells[e + 2]);
+    const Topology t = build_topology(frame.type, cells, before.points.size());
+    Vec3 lo = before.points.front(), hi = lo;
+    for (const Vec3& p : before.points)
+        for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+    g.diagonal = norm(hi - lo);
+    for (std::size_t v = 0; v < before.points.size() && v < after.points.size(); ++v)
+        g.max_vertex_move = std::max(g.max_vertex_move, norm(after.points[v] - before.points[v]));
+    const std::vector<std::int32_t> tris = surface_triangles(before, frame, t);
+    if (frame.planar) {
+        // Planar meshes: the boundary polyline is what can move; compare areas.
+        const double a0 = signed_area(before.points, tris, frame.normal), a1 = signed_area(after.points, tris, frame.normal);
+        if (a0 != 0) g.relative_volume = a1 / a0;
+    }
+    if (!tris.empty()) {
+        const SurfaceDeviation d = two_sided_distance(before.points, tris, after.points, tris);
+        g.hausdorff = d.max_distance;
+        g.mean_distance = d.mean_distance;
+    }
+    if (frame.type == ElementType::Tetrahedron) {
+        const double v0 = tet_volume(before.points, t.elements);
+        if (v0 != 0) g.relative_volume = tet_volume(after.points, t.elements) / v0;
+    } else if (!frame.planar && t.boundary_facets.empty() && t.non_manifold_facets == 0) {
+        const double v0 = enclosed_volume(before.points, tris);
+        if (std::abs(v0) > 0) g.relative_volume = enclosed_volume(after.points, tris) / v0;
+    }
+    return g;
+}
+
+}  // namespace dmo

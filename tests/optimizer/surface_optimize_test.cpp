@@ -1,0 +1,137 @@
+// DMO on estimated surfaces: surface meshes and sliding tet boundaries keep
+// corners bit-identical, feature vertices on the input feature lines, smooth
+// vertices on their surface, volume, and never fold or invert.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dmo/geometry.hpp"
+#include "dmo/optimize.hpp"
+#include "dmo/quality.hpp"
+#include "support/test_meshes.hpp"
+#include "surface/surface_meshes.hpp"
+
+namespace dmo {
+namespace {
+
+double min_of(const std::vector<double>& q) { return *std::min_element(q.begin(), q.end()); }
+
+bool is_corner(const Vec3& p) {
+    for (double c : p)
+        if (c != 0 && c != 1) return false;
+    return true;
+}
+int on_faces(const Vec3& p) {  // how many cube faces the point lies on (exactly)
+    int n = 0;
+    for (double c : p) n += (c == 0 || c == 1);
+    return n;
+}
+
+// A unit-cube surface mesh with vertices jittered within their faces/edges.
+Mesh jittered_cube_surface(int n) {
+    const auto s = test::cube_surface(n);
+    Mesh m;
+    m.points = s.points;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.3 / n, 0.3 / n);
+    for (Vec3& p : m.points) {
+        if (is_corner(p)) continue;
+        for (double& c : p)
+            if (c != 0 && c != 1) c += u(rng);  // only along the free directions: stays on its face or edge
+    }
+    ElementBlock b;
+    b.type = ElementType::Triangle;
+    b.nodes = s.triangles;
+    m.blocks.push_back(b);
+    return m;
+}
+
+TEST(SurfaceOptimize, CubeSurfaceKeepsCornersEdgesAndFaces) {
+    Mesh m = jittered_cube_surface(8);
+    const Mesh input = m;
+    const OptimizeReport r = optimize(m, OptimizeOptions{});
+    EXPECT_EQ(r.vertices.corners, 8u);
+    EXPECT_GT(r.vertices.feature, 50u);
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+        const Vec3 &p = input.points[v], &q = m.points[v];
+        if (is_corner(p)) {
+            EXPECT_EQ(q, p);
+        }
+        // Each vertex stays on the faces it was on (to rounding): edges on both planes.
+        for (int i = 0; i < 3; ++i)
+            if (p[i] == 0 || p[i] == 1) {
+                EXPECT_NEAR(q[i], p[i], 1e-12) << "vertex " << v;
+            }
+        EXPECT_GE(on_faces(p), 1);
+        moved += norm(q - p) > 1e-9;
+    }
+    EXPECT_GT(moved, m.points.size() / 2);
+    EXPECT_GT(min_of(element_qualities(m, Metric::MeanRatio)), min_of(element_qualities(input, Metric::MeanRatio)));
+    EXPECT_EQ(r.inverted_after, 0u);
+    const GeometryChange g = compare_geometry(input, m);
+    ASSERT_TRUE(g.relative_volume.has_value());
+    EXPECT_NEAR(*g.relative_volume, 1.0, 1e-9);
+}
+
+TEST(SurfaceOptimize, SphereSurfaceStaysCloseToTheSphere) {
+    Mesh m = test::jittered_icosphere(3, 0.3);
+    const Mesh input = m;
+    const OptimizeReport r = optimize(m, OptimizeOptions{});
+    EXPECT_EQ(r.vertices.surface, m.points.size());
+    double worst = 0;
+    for (const Vec3& p : m.points) worst = std::max(worst, std::abs(norm(p) - 1.0));
+    EXPECT_LT(worst, 2e-3);  // the estimate of a sphere from an ~0.14-edge mesh
+    EXPECT_GT(min_of(element_qualities(m, Metric::MeanRatio)), min_of(element_qualities(input, Metric::MeanRatio)) + 0.1);
+    const GeometryChange g = compare_geometry(input, m);
+    EXPECT_LT(g.hausdorff_relative(), 2e-3);
+    EXPECT_NEAR(*g.relative_volume, 1.0, 5e-3);
+}
+
+TEST(SurfaceOptimize, SlidingTetBoundaryBeatsFixedAndKeepsTheCube) {
+    Mesh base = test::jittered_tet_cube(6, 0.3);
+    // Jitter boundary vertices within their faces too, so sliding has work to do.
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-0.04, 0.04);
+    for (Vec3& p : base.points)
+        if (!is_corner(p) && on_faces(p) > 0)
+            for (double& c : p)
+                if (c != 0 && c != 1) c += u(rng);
+    Mesh fixed = base, slide = base;
+    OptimizeOptions o;
+    o.boundary = BoundaryMode::Fixed;
+    optimize(fixed, o);
+    o.boundary = BoundaryMode::Slide;
+    const OptimizeReport r = optimize(slide, o);
+    EXPECT_GT(min_of(element_qualities(slide, Metric::MeanRatio)), min_of(element_qualities(fixed, Metric::MeanRatio)));
+    EXPECT_EQ(r.inverted_after, 0u);
+    EXPECT_EQ(r.vertices.corners, 8u);
+    for (std::size_t v = 0; v < base.points.size(); ++v) {
+        const Vec3 &p = base.points[v], &q = slide.points[v];
+        if (is_corner(p)) {
+            EXPECT_EQ(q, p);
+        }
+        for (int i = 0; i < 3; ++i)
+            if (p[i] == 0 || p[i] == 1) {
+                EXPECT_NEAR(q[i], p[i], 1e-12);
+            }
+    }
+    const GeometryChange g = compare_geometry(base, slide);
+    EXPECT_NEAR(*g.relative_volume, 1.0, 1e-9);
+}
+
+TEST(SurfaceOptimize, IdenticalForOneAndTwoThreads) {
+    Mesh a = test::jittered_icosphere(4, 0.3);
+    Mesh b = a;
+    OptimizeOptions o;
+    o.max_iterations = 3;
+    o.threads = 1;
+    optimize(a, o);
+    o.threads = 2;
+    optimize(b, o);
+    EXPECT_EQ(a.points, b.points);
+}
+
+}  // namespace
+}  // namespace dmo
