@@ -21,17 +21,20 @@ Csr invert(const std::vector<std::int32_t>& elements, int nodes, std::size_t ver
 Csr neighbors(const Topology& t, std::size_t vertex_count) {
     Csr csr;
     csr.offsets.assign(vertex_count + 1, 0);
-    std::vector<std::int32_t> scratch;
+    csr.items.reserve(t.elements.size() * 2);
+    std::vector<std::int32_t> seen(vertex_count, -1);  // seen[w] == v: w already listed for v
     for (std::size_t v = 0; v < vertex_count; ++v) {
-        scratch.clear();
+        const auto vi = static_cast<std::int32_t>(v);
+        const std::size_t begin = csr.items.size();
         for (std::int32_t e : t.vertex_elements.row(v))
             for (int j = 0; j < t.nodes; ++j) {
                 const std::int32_t w = t.elements[static_cast<std::size_t>(e) * t.nodes + j];
-                if (w != static_cast<std::int32_t>(v)) scratch.push_back(w);
+                if (w != vi && seen[w] != vi) {
+                    seen[w] = vi;
+                    csr.items.push_back(w);
+                }
             }
-        std::sort(scratch.begin(), scratch.end());
-        scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
-        csr.items.insert(csr.items.end(), scratch.begin(), scratch.end());
+        std::sort(csr.items.begin() + static_cast<std::ptrdiff_t>(begin), csr.items.end());
         csr.offsets[v + 1] = static_cast<std::int32_t>(csr.items.size());
     }
     return csr;
@@ -90,7 +93,19 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
             facets.push_back(key);
         }
     }
-    std::sort(facets.begin(), facets.end());
+    // Counting sort by the smallest vertex, then small sorts per bucket: the
+    // same order as one global sort, in near-linear time.
+    {
+        std::vector<std::size_t> start(vertex_count + 1, 0);
+        for (const FacetKey& f : facets) ++start[static_cast<std::size_t>(f.sorted[0]) + 1];
+        for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+        std::vector<FacetKey> bucketed(facets.size());
+        std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+        for (const FacetKey& f : facets) bucketed[fill[static_cast<std::size_t>(f.sorted[0])]++] = f;
+        for (std::size_t v = 0; v < vertex_count; ++v)
+            std::sort(bucketed.begin() + static_cast<std::ptrdiff_t>(start[v]), bucketed.begin() + static_cast<std::ptrdiff_t>(start[v + 1]));
+        facets = std::move(bucketed);
+    }
     for (std::size_t i = 0; i < facets.size();) {
         std::size_t j = i + 1;
         while (j < facets.size() && facets[j].sorted == facets[i].sorted) ++j;

@@ -41,6 +41,19 @@ struct FlatSpace {
     }
 };
 
+/// The volume around a tet-mesh vertex: the axis-aligned 3D grid (a FlatSpace
+/// with the identity axes, without the multiplications by zero).
+struct VolumeSpace {
+    static constexpr int dims = 3;
+    using Param = std::array<double, 3>;
+    Vec3 origin{};
+    Param extents{};
+
+    Param start() const { return Param{}; }
+    Param extent() const { return extents; }
+    Vec3 map(const Param& xi) const { return {origin[0] + xi[0], origin[1] + xi[1], origin[2] + xi[2]}; }
+};
+
 /// Arc length along a frozen input polyline (planar boundaries).
 struct CurveSpace {
     static constexpr int dims = 1;

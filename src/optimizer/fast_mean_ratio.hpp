@@ -99,18 +99,37 @@ public:
         const float* __restrict y2 = y2_.data();
         float* __restrict q = q_.data();
         const std::size_t m = elements_.size();
-        for (std::size_t e = 0; e < m; ++e) {
-            const float al = f_[8 * e], nx = f_[8 * e + 1], ny = f_[8 * e + 2], nz = f_[8 * e + 3];
-            const float sx = f_[8 * e + 4], sy = f_[8 * e + 5], sz = f_[8 * e + 6], k = f_[8 * e + 7];
-#pragma omp simd
-            for (std::size_t i = 0; i < n; ++i) {
-                const float measure = al - (yx[i] * nx + yy[i] * ny + yz[i] * nz);
-                const float sum_l2 = y2[i] - (yx[i] * sx + yy[i] * sy + yz[i] * sz) + k;
-                const float value = score_f(measure, sum_l2);
-                q[i] = value < q[i] ? value : q[i];  // branch-free select keeps the loop vectorisable
+        // Blocks of kBlock candidates: within a block the coordinates and the
+        // running minima stay in registers while all elements stream past.
+        constexpr std::size_t kBlock = 64;
+        for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
+            const std::size_t len = std::min(kBlock, n - i0);
+            if (len == kBlock) {
+                block<kBlock>(m, yx + i0, yy + i0, yz + i0, y2 + i0, q + i0);
+            } else {
+                for (std::size_t i = i0; i < n; ++i) block<1>(m, yx + i, yy + i, yz + i, y2 + i, q + i);
             }
         }
         for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(q[i]);
+    }
+
+    template <std::size_t B>
+    void block(std::size_t m, const float* __restrict yx, const float* __restrict yy, const float* __restrict yz,
+               const float* __restrict y2, float* __restrict q) const {
+        float best[B];
+        for (std::size_t i = 0; i < B; ++i) best[i] = std::numeric_limits<float>::infinity();
+        for (std::size_t e = 0; e < m; ++e) {
+            const float* g = &f_[8 * e];
+            const float al = g[0], nx = g[1], ny = g[2], nz = g[3], sx = g[4], sy = g[5], sz = g[6], k = g[7];
+#pragma omp simd
+            for (std::size_t i = 0; i < B; ++i) {
+                const float measure = al - (yx[i] * nx + yy[i] * ny + yz[i] * nz);
+                const float sum_l2 = y2[i] - (yx[i] * sx + yy[i] * sy + yz[i] * sz) + k;
+                const float value = score_f(measure, sum_l2);
+                best[i] = value < best[i] ? value : best[i];  // branch-free select keeps the loop vectorisable
+            }
+        }
+        for (std::size_t i = 0; i < B; ++i) q[i] = best[i];
     }
 
     /// Mean ratio from a comparable score (for reporting and tests).

@@ -187,8 +187,11 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
         c.mesh.points[v] = r.position;
         c.roles.curves.position[v].s = r.param[0];
     } else if (c.topology.type == ElementType::Tetrahedron) {
-        const std::array<Vec3, 3> axes{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
-        const auto r = search_vertex(flat_space<3>(c, v, axes), eval, c.search, scratch);
+        VolumeSpace space;
+        space.origin = c.mesh.points[v];
+        for (std::int32_t w : c.topology.vertex_neighbors.row(v))
+            for (int k = 0; k < 3; ++k) space.extents[k] = std::max(space.extents[k], std::abs(c.mesh.points[w][k] - space.origin[k]));
+        const auto r = search_vertex(space, eval, c.search, scratch);
         if (!r.improved) return 0.0;
         c.mesh.points[v] = r.position;
     } else {
