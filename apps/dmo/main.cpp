@@ -86,7 +86,7 @@ std::function<void(int, double, double)> progress_line(bool enabled) {
 struct OptimizeArgs {
     IoArgs io;
     std::string boundary, metric = "mean_ratio", report, surface;
-    double surface_tolerance = 0.05;
+    double surface_tolerance = 0.05, surface_tolerance_diagonal = 5e-4;
     int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 5, max_recenters = 4;
     double tolerance = 1e-4, feature_angle = 40.0;
     bool quiet = false;
@@ -108,6 +108,7 @@ int run_optimize(const OptimizeArgs& a) {
     o.feature_angle = a.feature_angle;
     o.min_feature_edges = a.min_feature_edges;
     o.surface_tolerance = a.surface_tolerance;
+    o.surface_tolerance_diagonal = a.surface_tolerance_diagonal;
     o.threads = a.threads;
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);
     if (a.boundary.empty())
@@ -259,6 +260,8 @@ int main(int argc, char** argv) {
     optimize->add_option("--surface-tolerance", opt.surface_tolerance,
                          "Sliding vertices and their new faces stay within this fraction of the local edge length "
                          "of the input surface (default 0.05)");
+    optimize->add_option("--surface-tolerance-diagonal", opt.surface_tolerance_diagonal,
+                         "... and at most this fraction of the bounding-box diagonal (default 5e-4)");
     optimize->add_option("--min-feature-edges", opt.min_feature_edges,
                          "Detected shallow feature groups with fewer edges are noise, not features (default 40)");
     optimize->add_option("--threads", opt.threads, "Worker threads (default 0 = all cores)");

@@ -138,7 +138,7 @@ std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topolo
     // meshes are tessellation noise; pinning them would freeze the worst
     // elements. The surface guard keeps the geometry where such a crease is
     // then smoothed over.
-    std::vector<std::int32_t> kept = significant_features(*model, user_edges, options.min_feature_edges, 1.5 * options.feature_angle);
+    std::vector<std::int32_t> kept = significant_features(*model, user_edges, options.min_feature_edges, 2.0 * options.feature_angle);
     if (kept.size() == model->feature_edges().size()) return model;
     so.feature_angle = 180.0;  // only the kept edges (and boundary/non-manifold ones) are features
     return std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, std::move(kept), std::move(corners));
