@@ -16,6 +16,7 @@
 #include "optimizer/candidate_spaces.hpp"
 #include "optimizer/evaluators.hpp"
 #include "optimizer/fast_mean_ratio.hpp"
+#include "optimizer/fast_surface_mean_ratio.hpp"
 #include "optimizer/surface_roles.hpp"
 #include "optimizer/vertex_roles.hpp"
 #include "optimizer/vertex_search.hpp"
@@ -304,9 +305,9 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     for (std::size_t v = 0; v < active.size(); ++v) active[v].store(movable[v], std::memory_order_relaxed);
 
     const GeneralEvaluator prototype(c.frame.type, options.metric, options.user_metric ? &options.user_metric : nullptr);
-    // The algebraic fast path serves the default metric on tets and planar triangles.
+    // The algebraic fast path serves the default metric on tets and on planar and surface triangles.
     const bool fast_ok = options.fast_path && !options.user_metric && options.metric == Metric::MeanRatio &&
-                         (c.frame.type == ElementType::Tetrahedron || (c.frame.type == ElementType::Triangle && c.frame.planar));
+                         (c.frame.type == ElementType::Tetrahedron || c.frame.type == ElementType::Triangle);
     const ElementType fast = fast_ok ? c.frame.type : ElementType::Point;
     int stalled = 0;
     report.stop_reason = "iteration cap";
@@ -322,6 +323,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
             GeneralEvaluator eval = prototype;
             FastMeanRatioEvaluator<ElementType::Tetrahedron> fast_tet;
             FastMeanRatioEvaluator<ElementType::Triangle> fast_tri;
+            FastSurfaceMeanRatioEvaluator fast_surface;
             SearchScratch scratch;
             for (const auto& group : colors) {
 #pragma omp for schedule(dynamic, 64)
@@ -331,7 +333,8 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
                     active[v].store(0, std::memory_order_relaxed);
                     ++updates;
                     const double move = fast == ElementType::Tetrahedron ? update_vertex(c, v, fast_tet, scratch)
-                                        : fast == ElementType::Triangle  ? update_vertex(c, v, fast_tri, scratch)
+                                        : fast == ElementType::Triangle  ? (c.frame.planar ? update_vertex(c, v, fast_tri, scratch)
+                                                                                           : update_vertex(c, v, fast_surface, scratch))
                                                                          : update_vertex(c, v, eval, scratch);
                     if (move <= 0) continue;
                     ++moved;

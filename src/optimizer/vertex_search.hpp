@@ -7,6 +7,8 @@
 //   void batch(const Vec3* xs, int count, double* out) ;    vertex quality at each candidate (may be screened
 //                                                           at lower precision)
 //   double exact(const Vec3& x) ;                          vertex quality at x at full precision
+// and a space may provide `bool admissible(const Vec3&) const`: a screened
+// winner that is not admissible is dropped for the next best.
 #include <array>
 #include <limits>
 #include <vector>

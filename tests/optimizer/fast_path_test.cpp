@@ -12,6 +12,7 @@
 #include "optimizer/candidate_spaces.hpp"
 #include "optimizer/evaluators.hpp"
 #include "optimizer/fast_mean_ratio.hpp"
+#include "optimizer/fast_surface_mean_ratio.hpp"
 #include "optimizer/vertex_search.hpp"
 #include "support/test_meshes.hpp"
 
@@ -84,6 +85,45 @@ TEST(FastPath, PlanarTriangleChoicesMatchGeneralPath) {
     EXPECT_LT(a.worst_gap, 1e-4);
     std::printf("triangles: %zu of %zu vertices chose differently, worst quality gap %.3g\n", a.differing,
                 a.vertices, a.worst_gap);
+}
+
+TEST(FastPath, SurfaceTriangleChoicesMatchGeneralPath) {
+    // A jittered sphere, candidates in each vertex's tangent plane (the estimated
+    // surface is not needed to compare the evaluators), per-element input normals.
+    const Mesh mesh = test::jittered_icosphere(4, 0.35);
+    const std::vector<std::int32_t> cells = mesh.elements_of(ElementType::Triangle);
+    const Topology t = build_topology(ElementType::Triangle, cells, mesh.points.size());
+    std::vector<Vec3> normals(t.element_count());
+    for (std::size_t e = 0; e < normals.size(); ++e)
+        normals[e] = normalized(cross(mesh.points[cells[3 * e + 1]] - mesh.points[cells[3 * e]],
+                                      mesh.points[cells[3 * e + 2]] - mesh.points[cells[3 * e]]));
+    GeneralEvaluator general(ElementType::Triangle, Metric::MeanRatio, nullptr);
+    FastSurfaceMeanRatioEvaluator fast;
+    SearchScratch scratch;
+    const SearchParams params;
+    std::size_t differing = 0;
+    double worst_gap = 0;
+    for (std::int32_t v = 0; v < static_cast<std::int32_t>(mesh.points.size()); ++v) {
+        const Vec3 n = normalized(mesh.points[v]);
+        const Vec3 helper = std::abs(n[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+        const Vec3 e1 = normalized(cross(helper, n));
+        const FlatSpace<2> space = space_at<2>(t, mesh.points, v, {e1, cross(n, e1)});
+        general.gather(t, mesh.points, v, n, &normals);
+        fast.gather(t, mesh.points, v, n, &normals);
+        const auto rg = search_vertex(space, general, params, scratch);
+        const auto rf = search_vertex(space, fast, params, scratch);
+        const Vec3 pg = rg.improved ? rg.position : mesh.points[v];
+        const Vec3 pf = rf.improved ? rf.position : mesh.points[v];
+        if (pg == pf) continue;
+        ++differing;
+        worst_gap = std::max(worst_gap, std::abs(general.exact(pg) - general.exact(pf)));
+    }
+    EXPECT_LE(differing, mesh.points.size() / 50) << differing << " of " << mesh.points.size();
+    EXPECT_LT(worst_gap, 1e-4);
+    // The comparable score maps back to the mean ratio.
+    fast.gather(t, mesh.points, 0, normalized(mesh.points[0]), &normals);
+    general.gather(t, mesh.points, 0, normalized(mesh.points[0]), &normals);
+    EXPECT_NEAR(FastSurfaceMeanRatioEvaluator::to_mean_ratio(fast.current()), general.current(), 1e-12);
 }
 
 TEST(FastPath, SameResultOnWholeRunWithinScreeningPrecision) {
