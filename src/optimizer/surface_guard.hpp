@@ -37,6 +37,7 @@ public:
             const double limit = std::min(tolerance_ * h, cap);
             limit2_[v] = limit * limit;
         }
+        build_two_rings();
     }
 
     /// True when vertex v may move to x: x and the edge midpoints and centroids
@@ -58,19 +59,30 @@ public:
     /// True when x lies within the tolerance of the input faces of the two-ring of original vertex k.
     bool near(std::int32_t k, const Vec3& x) const {
         const double limit2 = limit2_[static_cast<std::size_t>(k)];
-        for (std::int32_t f : faces_.row(static_cast<std::size_t>(k))) {
+        for (std::int32_t f : two_ring_.row(static_cast<std::size_t>(k)))
             if (near_face(f, x, limit2)) return true;
-            for (int j = 0; j < 3; ++j) {
-                const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + j];
-                if (w == k) continue;
-                for (std::int32_t g : faces_.row(static_cast<std::size_t>(w)))
-                    if (near_face(g, x, limit2)) return true;
-            }
-        }
         return false;
     }
 
 private:
+    // Per vertex: the faces of its two-ring, each once, its own faces first
+    // (where an admissible point is found soonest).
+    void build_two_rings() {
+        std::vector<std::int32_t> mark(triangles_.size() / 3, -1);
+        two_ring_.offsets.assign(points_.size() + 1, 0);
+        for (std::size_t v = 0; v < points_.size(); ++v) {
+            const auto vi = static_cast<std::int32_t>(v);
+            auto add = [&](std::int32_t f) {
+                if (mark[static_cast<std::size_t>(f)] != vi) mark[static_cast<std::size_t>(f)] = vi, two_ring_.items.push_back(f);
+            };
+            for (std::int32_t f : faces_.row(v)) add(f);
+            for (std::int32_t f : faces_.row(v))
+                for (int j = 0; j < 3; ++j)
+                    for (std::int32_t g : faces_.row(static_cast<std::size_t>(triangles_[3 * static_cast<std::size_t>(f) + j]))) add(g);
+            two_ring_.offsets[v + 1] = static_cast<std::int32_t>(two_ring_.items.size());
+        }
+    }
+
     bool near_face(std::int32_t f, const Vec3& x, double limit2) const {
         const std::size_t i = 3 * static_cast<std::size_t>(f);
         return point_triangle_distance2(x, points_[triangles_[i]], points_[triangles_[i + 1]], points_[triangles_[i + 2]]) <= limit2;
@@ -80,6 +92,7 @@ private:
     std::vector<std::int32_t> triangles_;
     double tolerance_;
     Csr faces_;
+    Csr two_ring_;
     std::vector<double> limit2_;
 };
 
