@@ -78,20 +78,25 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
     std::vector<double>& unit = unit_offsets(p.n);
     int level = 0, recenters = 0;
     while (level <= p.depth) {
-        // Odometer over the grid indices (last axis fastest): no divisions per candidate.
-        std::array<int, D> digit{};
-        std::array<double, D> xi;
-        for (int k = 0; k < D; ++k) xi[k] = center[k] + half[k] * unit[0];
-        for (int idx = 0; idx < count; ++idx) {
-            scratch.positions[static_cast<std::size_t>(idx)] = space.map(xi);
-            for (int k = D - 1; k >= 0; --k) {
-                if (++digit[k] < p.n) {
-                    xi[k] = center[k] + half[k] * unit[static_cast<std::size_t>(digit[k])];
-                    break;
-                }
-                digit[k] = 0;
-                xi[k] = center[k] + half[k] * unit[0];
-            }
+        // Per-axis coordinates first, then all combinations (last axis fastest):
+        // no divisions per candidate, and the innermost loop is a plain sweep.
+        std::array<std::array<double, 64>, D> axis{};
+        for (int k = 0; k < D; ++k)
+            for (int i = 0; i < p.n; ++i)
+                axis[k][static_cast<std::size_t>(i)] = center[k] + half[k] * unit[static_cast<std::size_t>(i)];
+        Vec3* out = scratch.positions.data();
+        if constexpr (D == 1) {
+            for (int i = 0; i < p.n; ++i) out[i] = space.map({axis[0][static_cast<std::size_t>(i)]});
+        } else if constexpr (D == 2) {
+            for (int i = 0; i < p.n; ++i)
+                for (int j = 0; j < p.n; ++j)
+                    *out++ = space.map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)]});
+        } else {
+            for (int i = 0; i < p.n; ++i)
+                for (int j = 0; j < p.n; ++j)
+                    for (int l = 0; l < p.n; ++l)
+                        *out++ = space.map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)],
+                                            axis[2][static_cast<std::size_t>(l)]});
         }
         eval.batch(scratch.positions.data(), count, scratch.qualities.data());
         int best = argmax(scratch.qualities, count);
