@@ -54,6 +54,20 @@ struct VolumeSpace {
     Vec3 map(const Param& xi) const { return {origin[0] + xi[0], origin[1] + xi[1], origin[2] + xi[2]}; }
 };
 
+/// The z = const plane (the usual planar mesh): origin + (u, sign * v, 0),
+/// the axes of plane_axes() for a normal (0, 0, sign) without multiplications.
+struct PlaneXYSpace {
+    static constexpr int dims = 2;
+    using Param = std::array<double, 2>;
+    Vec3 origin{};
+    double sign = 1.0;
+    Param extents{};
+
+    Param start() const { return Param{}; }
+    Param extent() const { return extents; }
+    Vec3 map(const Param& xi) const { return {origin[0] + xi[0], origin[1] + sign * xi[1], origin[2]}; }
+};
+
 /// Arc length along a frozen input polyline (planar boundaries).
 struct CurveSpace {
     static constexpr int dims = 1;

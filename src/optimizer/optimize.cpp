@@ -195,6 +195,15 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
         const auto r = search_vertex(space, eval, c.search, scratch);
         if (!r.improved) return 0.0;
         c.mesh.points[v] = r.position;
+    } else if (c.frame.normal[0] == 0 && c.frame.normal[1] == 0) {
+        const FlatSpace<2> flat = flat_space<2>(c, v, c.axes2);
+        PlaneXYSpace space;
+        space.origin = flat.origin;
+        space.sign = c.axes2[1][1];
+        space.extents = flat.extents;
+        const auto r = search_vertex(space, eval, c.search, scratch);
+        if (!r.improved) return 0.0;
+        c.mesh.points[v] = r.position;
     } else {
         const auto r = search_vertex(flat_space<2>(c, v, c.axes2), eval, c.search, scratch);
         if (!r.improved) return 0.0;
