@@ -144,72 +144,69 @@ CurveSpace curve_space(Context& c, std::int32_t v) {
     return space;
 }
 
-// Optimises one vertex; returns its move relative to its local edge length (0 if it stayed).
+// Moves v to an improving search result; returns the move relative to the
+// local edge length (0 when the vertex stays).
+template <int D>
+double accept(Context& c, std::int32_t v, const SearchResult<D>& r) {
+    if (!r.improved) return 0.0;
+    const double move = norm(r.position - c.mesh.points[v]) / c.local_length[v];
+    c.mesh.points[v] = r.position;
+    return move;
+}
+
+// Optimises one vertex in the candidate space of its role.
 template <class Evaluator>
 double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch& scratch) {
-    const Vec3 before = c.mesh.points[v];
     const VertexRole role = c.roles.role[v];
     if (role == VertexRole::Surface && !c.options.surface) {
         const EstimatedSurfaceSpace space = estimated_surface_space(c, v);
         eval.gather(c.topology, c.mesh.points, v, c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
-        if (!r.improved) return 0.0;
-        c.mesh.points[v] = r.position;
-        c.nearest[v] = c.model->nearest_original(r.position, space.k);
-        return norm(c.mesh.points[v] - before) / c.local_length[v];
+        if (r.improved) c.nearest[v] = c.model->nearest_original(r.position, space.k);
+        return accept(c, v, r);
     }
-    if (role == VertexRole::Feature) {
-        // Feature vertices slide on the polyline of input feature edges: they stay
-        // exactly on the input feature lines.
+    if (role == VertexRole::Surface) {
+        // Folding is measured against each element's input normal.
+        eval.gather(c.topology, c.mesh.points, v, c.options.surface->normal(c.mesh.points[v]), normals(c));
+        return accept(c, v, search_vertex(given_surface_space(c, v), eval, c.search, scratch));
+    }
+    if (role == VertexRole::Feature || role == VertexRole::Curve) {
+        // Polylines of the input (planar boundaries, surface feature lines): the
+        // vertex stays exactly on the input lines. On surfaces the guard also
+        // keeps its new faces near the input surface.
         GuardedCurveSpace space;
         static_cast<CurveSpace&>(space) = curve_space(c, v);
         space.guard = c.guard.get();
         space.current = &c.mesh.points;
         space.vertex = v;
-        eval.gather(c.topology, c.mesh.points, v, c.model->frame(v).normal, normals(c));
-        const auto r = search_vertex(space, eval, c.search, scratch);
-        if (!r.improved) return 0.0;
-        c.mesh.points[v] = r.position;
-        c.roles.curves.position[v].s = r.param[0];
-        return norm(c.mesh.points[v] - before) / c.local_length[v];
-    }
-    if (role == VertexRole::Surface) {
-        // Folding is measured against the surface normal at the vertex itself.
-        eval.gather(c.topology, c.mesh.points, v, c.options.surface->normal(before), normals(c));
-        const auto r = search_vertex(given_surface_space(c, v), eval, c.search, scratch);
-        if (!r.improved) return 0.0;
-        c.mesh.points[v] = r.position;
-        return norm(c.mesh.points[v] - before) / c.local_length[v];
+        SearchResult<1> r;
+        if (role == VertexRole::Feature) {
+            eval.gather(c.topology, c.mesh.points, v, c.model->frame(v).normal, normals(c));
+            r = search_vertex(space, eval, c.search, scratch);
+        } else {
+            eval.gather(c.topology, c.mesh.points, v, c.frame.normal);
+            r = search_vertex(static_cast<const CurveSpace&>(space), eval, c.search, scratch);
+        }
+        if (r.improved) c.roles.curves.position[v].s = r.param[0];
+        return accept(c, v, r);
     }
     eval.gather(c.topology, c.mesh.points, v, c.frame.normal);
-    if (c.roles.role[v] == VertexRole::Curve) {
-        const auto r = search_vertex(curve_space(c, v), eval, c.search, scratch);
-        if (!r.improved) return 0.0;
-        c.mesh.points[v] = r.position;
-        c.roles.curves.position[v].s = r.param[0];
-    } else if (c.topology.type == ElementType::Tetrahedron) {
+    if (c.topology.type == ElementType::Tetrahedron) {
         VolumeSpace space;
         space.origin = c.mesh.points[v];
         for (std::int32_t w : c.topology.vertex_neighbors.row(v))
             for (int k = 0; k < 3; ++k) space.extents[k] = std::max(space.extents[k], std::abs(c.mesh.points[w][k] - space.origin[k]));
-        const auto r = search_vertex(space, eval, c.search, scratch);
-        if (!r.improved) return 0.0;
-        c.mesh.points[v] = r.position;
-    } else if (c.frame.normal[0] == 0 && c.frame.normal[1] == 0) {
-        const FlatSpace<2> flat = flat_space<2>(c, v, c.axes2);
+        return accept(c, v, search_vertex(space, eval, c.search, scratch));
+    }
+    const FlatSpace<2> flat = flat_space<2>(c, v, c.axes2);
+    if (c.frame.normal[0] == 0 && c.frame.normal[1] == 0) {
         PlaneXYSpace space;
         space.origin = flat.origin;
         space.sign = c.axes2[1][1];
         space.extents = flat.extents;
-        const auto r = search_vertex(space, eval, c.search, scratch);
-        if (!r.improved) return 0.0;
-        c.mesh.points[v] = r.position;
-    } else {
-        const auto r = search_vertex(flat_space<2>(c, v, c.axes2), eval, c.search, scratch);
-        if (!r.improved) return 0.0;
-        c.mesh.points[v] = r.position;
+        return accept(c, v, search_vertex(space, eval, c.search, scratch));
     }
-    return norm(c.mesh.points[v] - before) / c.local_length[v];
+    return accept(c, v, search_vertex(flat, eval, c.search, scratch));
 }
 
 // Normal that 2D element orientation is measured against: the plane's, or the
