@@ -87,7 +87,7 @@ struct OptimizeArgs {
     IoArgs io;
     std::string boundary, metric = "mean_ratio", report, surface;
     double surface_tolerance = 0.05, surface_tolerance_diagonal = 5e-4;
-    int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 5, max_recenters = 4;
+    int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 3, max_recenters = 4;
     double tolerance = 1e-4, feature_angle = 40.0;
     bool quiet = false;
 };
@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
     optimize->add_option("--tolerance", opt.tolerance,
                          "Stop when no vertex moves more than this times its local edge length (default 1e-4)");
     optimize->add_option("--stall-sweeps", opt.stall_sweeps,
-                         "Stop after this many sweeps without a gain in minimum or mean quality (default 5)");
+                         "Stop after this many sweeps without a gain in minimum (over elements that can change) or mean quality (default 3)");
     optimize->add_option("--max-recenters", opt.max_recenters,
                          "Border re-centrings allowed per vertex update (default 4)");
     optimize->add_option("--feature-angle", opt.feature_angle,

@@ -33,9 +33,10 @@ struct OptimizeOptions {
     int max_iterations = 100;           ///< cap on sweeps over the mesh
     /// Convergence: stop when no vertex moved more than `tolerance` times its
     /// local edge length, or when, over `stall_sweeps` sweeps, the minimum
-    /// quality did not rise and the mean rose by less than `tolerance`.
+    /// quality of the elements a move can change (those with a movable vertex)
+    /// did not rise and the mean rose by less than `tolerance`.
     double tolerance = 1e-4;
-    int stall_sweeps = 5;
+    int stall_sweeps = 3;
     BoundaryMode boundary = BoundaryMode::Slide;
     /// Surface meshes: the exact surface the vertices must stay on. Without it the
     /// surface is estimated from the input mesh.

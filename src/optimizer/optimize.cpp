@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "dmo/error.hpp"
@@ -240,6 +241,13 @@ std::pair<double, double> min_mean(const std::vector<double>& q) {
     return {lo, sum / static_cast<double>(q.size())};
 }
 
+double movable_min(const std::vector<double>& q, const std::vector<std::uint8_t>& changeable) {
+    double lo = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < q.size(); ++e)
+        if (changeable[e]) lo = std::min(lo, q[e]);
+    return lo;
+}
+
 std::size_t count_inverted(const std::vector<double>& q) {
     return static_cast<std::size_t>(std::count_if(q.begin(), q.end(), [](double v) { return v <= 0; }));
 }
@@ -305,7 +313,13 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
 
     std::vector<double> q = qualities(c);
     report.inverted_before = count_inverted(q);
-    auto [last_min, last_mean] = min_mean(q);
+    // Progress is judged on the elements a move can change: those with a movable vertex.
+    std::vector<std::uint8_t> changeable(c.topology.element_count(), 0);
+    for (std::size_t e = 0; e < changeable.size(); ++e)
+        for (int j = 0; j < c.topology.nodes; ++j)
+            changeable[e] |= movable[c.topology.elements[e * static_cast<std::size_t>(c.topology.nodes) + j]];
+    double last_min = movable_min(q, changeable);
+    double last_mean = min_mean(q).second;
     // active[v]: v or a vertex of its one-ring moved since v was last optimised.
     std::vector<std::atomic<std::uint8_t>> active(mesh.points.size());
     for (std::size_t v = 0; v < active.size(); ++v) active[v].store(movable[v], std::memory_order_relaxed);
@@ -364,9 +378,10 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
             report.stop_reason = "converged: no vertex moved more than the tolerance";
             break;
         }
-        const bool no_gain = rec.min_quality <= last_min && rec.mean_quality - last_mean < options.tolerance;
+        const double changeable_min = movable_min(q, changeable);
+        const bool no_gain = changeable_min <= last_min && rec.mean_quality - last_mean < options.tolerance;
         stalled = no_gain ? stalled + 1 : 0;
-        last_min = std::max(last_min, rec.min_quality);
+        last_min = std::max(last_min, changeable_min);
         last_mean = std::max(last_mean, rec.mean_quality);
         if (stalled >= options.stall_sweeps) {
             report.stop_reason = "stalled: minimum and mean quality stopped improving";
