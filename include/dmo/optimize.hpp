@@ -48,7 +48,7 @@ struct OptimizeOptions {
     double surface_tolerance_diagonal = 5e-4;
     double feature_angle = 40.0;
     /// Connected groups of detected feature edges with fewer edges than this, and
-    /// whose mean dihedral angle is below 1.5 x feature_angle, are treated as
+    /// whose mean dihedral angle is below 2 x feature_angle, are treated as
     /// tessellation noise, not features (user-tagged edges always count).
     int min_feature_edges = 40;        ///< degrees; boundary turns above it are corners (fixed)
     int threads = 0;                    ///< worker threads; 0 = all hardware threads
