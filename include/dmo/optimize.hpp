@@ -46,13 +46,15 @@ struct OptimizeOptions {
     double surface_tolerance = 0.05;
     /// ... and never farther than this fraction of the bounding-box diagonal.
     double surface_tolerance_diagonal = 5e-4;
+    /// Degrees: an edge whose two face normals (planar: boundary segments) differ
+    /// by more is a feature edge; a feature line turning by more makes a corner.
     double feature_angle = 40.0;
     /// Connected groups of detected feature edges with fewer edges than this, and
     /// whose mean dihedral angle is below 2 x feature_angle, are treated as
     /// tessellation noise, not features (user-tagged edges always count).
-    int min_feature_edges = 40;        ///< degrees; boundary turns above it are corners (fixed)
+    int min_feature_edges = 40;
     int threads = 0;                    ///< worker threads; 0 = all hardware threads
-    bool fast_path = true;              ///< algebraic mean-ratio kernels (tets, planar triangles); false = general path
+    bool fast_path = true;              ///< algebraic mean-ratio kernels (tets, planar and surface triangles); false = general path
     bool active_set = true;             ///< re-optimise only vertices whose one-ring moved (exact)
     /// Called after every sweep with (sweep, min quality, mean quality); may be empty.
     std::function<void(int, double, double)> progress;
