@@ -19,6 +19,7 @@
 
 #include "mesh/topology.hpp"
 #include "mesh/vec.hpp"
+#include "optimizer/screening_batch.hpp"
 
 namespace dmo {
 
@@ -85,18 +86,12 @@ public:
     /// relative to the vertex and scaled to the one-ring size (scale-free).
     void batch(const Vec3* xs, int count, double* out) {
         const auto n = static_cast<std::size_t>(count);
-        yx_.resize(n), yy_.resize(n), yz_.resize(n), y2_.resize(n), q_.resize(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            yx_[i] = static_cast<float>((xs[i][0] - origin_[0]) * inv_scale_);
-            yy_[i] = static_cast<float>((xs[i][1] - origin_[1]) * inv_scale_);
-            yz_[i] = static_cast<float>((xs[i][2] - origin_[2]) * inv_scale_);
-            y2_[i] = kQuadratic * (yx_[i] * yx_[i] + yy_[i] * yy_[i] + yz_[i] * yz_[i]);
-            q_[i] = std::numeric_limits<float>::infinity();
-        }
-        const float* __restrict yx = yx_.data();
-        const float* __restrict yy = yy_.data();
-        const float* __restrict yz = yz_.data();
-        const float* __restrict y2 = y2_.data();
+        batch_.load(xs, n, origin_, inv_scale_, kQuadratic);
+        q_.resize(n);
+        const float* __restrict yx = batch_.x.data();
+        const float* __restrict yy = batch_.y.data();
+        const float* __restrict yz = batch_.z.data();
+        const float* __restrict y2 = batch_.r2.data();
         float* __restrict q = q_.data();
         const std::size_t m = elements_.size();
         // Blocks of kBlock candidates: within a block the coordinates and the
@@ -156,10 +151,8 @@ private:
     // Single-precision copy scaled by the one-ring size, so that values are
     // O(1) whatever the mesh units (no float underflow of (sum l^2)^3).
     void build_screening_copy() {
-        double largest = 0;
-        for (const Element& e : elements_) largest = std::max(largest, e.k);
-        const double scale = largest > 0 ? std::sqrt(largest) : 1.0;
-        inv_scale_ = 1.0 / scale;
+        inv_scale_ = inverse_ring_scale(elements_);
+        const double scale = 1.0 / inv_scale_;
         const double s2 = inv_scale_ * inv_scale_;
         const double measure_scale = Type == ElementType::Tetrahedron ? s2 * inv_scale_ : s2;
         f_.resize(8 * elements_.size());
@@ -181,7 +174,8 @@ private:
     double inv_scale_ = 1.0;
     std::vector<Element> elements_;
     std::vector<float> f_;
-    std::vector<float> yx_, yy_, yz_, y2_, q_;
+    ScreeningBatch batch_;
+    std::vector<float> q_;
 };
 
 template <>

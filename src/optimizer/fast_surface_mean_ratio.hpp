@@ -15,6 +15,7 @@
 
 #include "mesh/topology.hpp"
 #include "mesh/vec.hpp"
+#include "optimizer/screening_batch.hpp"
 
 namespace dmo {
 
@@ -59,13 +60,8 @@ public:
 
     void batch(const Vec3* xs, int count, double* out) {
         const auto n = static_cast<std::size_t>(count);
-        yx_.resize(n), yy_.resize(n), yz_.resize(n), y2_.resize(n), q_.resize(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            yx_[i] = static_cast<float>((xs[i][0] - origin_[0]) * inv_scale_);
-            yy_[i] = static_cast<float>((xs[i][1] - origin_[1]) * inv_scale_);
-            yz_[i] = static_cast<float>((xs[i][2] - origin_[2]) * inv_scale_);
-            y2_[i] = 2.0f * (yx_[i] * yx_[i] + yy_[i] * yy_[i] + yz_[i] * yz_[i]);
-        }
+        batch_.load(xs, n, origin_, inv_scale_, 2.0f);
+        q_.resize(n);
         constexpr std::size_t kBlock = 32;
         std::size_t i0 = 0;
         for (; i0 + kBlock <= n; i0 += kBlock) block<kBlock>(i0);
@@ -79,10 +75,10 @@ public:
 private:
     template <std::size_t B>
     void block(std::size_t i0) {
-        const float* __restrict yx = yx_.data() + i0;
-        const float* __restrict yy = yy_.data() + i0;
-        const float* __restrict yz = yz_.data() + i0;
-        const float* __restrict y2 = y2_.data() + i0;
+        const float* __restrict yx = batch_.x.data() + i0;
+        const float* __restrict yy = batch_.y.data() + i0;
+        const float* __restrict yz = batch_.z.data() + i0;
+        const float* __restrict y2 = batch_.r2.data() + i0;
         float best[B];
         for (std::size_t i = 0; i < B; ++i) best[i] = std::numeric_limits<float>::infinity();
         for (std::size_t e = 0; e < elements_.size(); ++e) {
@@ -106,10 +102,7 @@ private:
 
     // Scaled to the one-ring size so single precision sees O(1) values.
     void build_screening_copy() {
-        double largest = 0;
-        for (const Element& e : elements_) largest = std::max(largest, e.k);
-        const double scale = largest > 0 ? std::sqrt(largest) : 1.0;
-        inv_scale_ = 1.0 / scale;
+        inv_scale_ = inverse_ring_scale(elements_);
         const double s2 = inv_scale_ * inv_scale_;
         f_.resize(13 * elements_.size());
         for (std::size_t i = 0; i < elements_.size(); ++i) {
@@ -129,7 +122,8 @@ private:
     double inv_scale_ = 1.0;
     std::vector<Element> elements_;
     std::vector<float> f_;
-    std::vector<float> yx_, yy_, yz_, y2_, q_;
+    ScreeningBatch batch_;
+    std::vector<float> q_;
 };
 
 }  // namespace dmo
