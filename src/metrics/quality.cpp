@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "mesh/mesh_utils.hpp"
 #include "mesh/vec.hpp"
 
 namespace dmo {
@@ -46,10 +47,7 @@ Vec3 newell_normal(const Mesh& mesh, ElementType type) {
 
 bool all_in_plane(const Mesh& mesh, const Vec3& n) {
     if (mesh.points.empty()) return true;
-    Vec3 lo = mesh.points[0], hi = lo;
-    for (const Vec3& p : mesh.points)
-        for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-    const double diag = norm(hi - lo);
+    const double diag = bounding_diagonal(mesh.points);
     const double d0 = dot(mesh.points[0], n);
     for (const Vec3& p : mesh.points)
         if (std::abs(dot(p, n) - d0) > 1e-12 * diag) return false;

@@ -12,6 +12,7 @@
 
 #include "dmo/error.hpp"
 #include "dmo/quality.hpp"
+#include "mesh/mesh_utils.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/vec.hpp"
 #include "optimizer/candidate_spaces.hpp"
@@ -67,19 +68,7 @@ struct Context {
     std::vector<Vec3> element_normal;
 };
 
-std::vector<std::int32_t> oriented_elements(const Mesh& mesh, const MeshFrame& frame) {
-    std::vector<std::int32_t> cells = mesh.elements_of(frame.type);
-    if (frame.mirrored)  // normalise left-handed tets; connectivity in the mesh itself is untouched
-        for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) std::swap(cells[e + 1], cells[e + 2]);
-    return cells;
-}
 
-double bounding_diagonal(const std::vector<Vec3>& p) {
-    Vec3 lo = p.front(), hi = p.front();
-    for (const Vec3& x : p)
-        for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], x[i]), hi[i] = std::max(hi[i], x[i]);
-    return norm(hi - lo);
-}
 
 const std::vector<Vec3>* normals(const Context& c) { return c.element_normal.empty() ? nullptr : &c.element_normal; }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dmo/quality.hpp"
+#include "mesh/mesh_utils.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/vec.hpp"
 #include "surface/surface_deviation.hpp"
@@ -42,14 +43,8 @@ double signed_area(const std::vector<Vec3>& p, const std::vector<std::int32_t>& 
 GeometryChange compare_geometry(const Mesh& before, const Mesh& after) {
     GeometryChange g;
     const MeshFrame frame = detect_frame(before);
-    std::vector<std::int32_t> cells = before.elements_of(frame.type);
-    if (frame.mirrored)
-        for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) std::swap(cells[e + 1], cells[e + 2]);
-    const Topology t = build_topology(frame.type, cells, before.points.size());
-    Vec3 lo = before.points.front(), hi = lo;
-    for (const Vec3& p : before.points)
-        for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-    g.diagonal = norm(hi - lo);
+    const Topology t = build_topology(frame.type, oriented_elements(before, frame), before.points.size());
+    g.diagonal = bounding_diagonal(before.points);
     for (std::size_t v = 0; v < before.points.size() && v < after.points.size(); ++v)
         g.max_vertex_move = std::max(g.max_vertex_move, norm(after.points[v] - before.points[v]));
     const std::vector<std::int32_t> tris = surface_triangles(before, frame, t);

@@ -8,6 +8,7 @@
 #include "dmo/io.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
+#include "mesh/mesh_utils.hpp"
 #include "mesh/topology.hpp"
 #include "optimizer/candidate_spaces.hpp"
 #include "optimizer/evaluators.hpp"
@@ -36,11 +37,7 @@ struct Agreement {
 
 template <ElementType Type, int D>
 Agreement compare_paths(const Mesh& mesh, const std::array<Vec3, D>& axes, const Vec3& normal) {
-    std::vector<std::int32_t> cells = mesh.elements_of(Type);
-    const MeshFrame frame = detect_frame(mesh);
-    if (frame.mirrored)
-        for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) std::swap(cells[e + 1], cells[e + 2]);
-    const Topology t = build_topology(Type, cells, mesh.points.size());
+    const Topology t = build_topology(Type, oriented_elements(mesh, detect_frame(mesh)), mesh.points.size());
     GeneralEvaluator general(Type, Metric::MeanRatio, nullptr);
     FastMeanRatioEvaluator<Type> fast;
     SearchScratch scratch;

@@ -1,0 +1,31 @@
+#pragma once
+// Small derived quantities of a mesh that several modules need.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "dmo/mesh.hpp"
+#include "dmo/quality.hpp"
+#include "mesh/vec.hpp"
+
+namespace dmo {
+
+/// Length of the diagonal of the axis-aligned bounding box (0 for no points).
+inline double bounding_diagonal(const std::vector<Vec3>& points) {
+    if (points.empty()) return 0.0;
+    Vec3 lo = points.front(), hi = lo;
+    for (const Vec3& p : points)
+        for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+    return norm(hi - lo);
+}
+
+/// The elements of the frame's type with left-handed tets normalised to the
+/// right-handed convention; the connectivity stored in the mesh is untouched.
+inline std::vector<std::int32_t> oriented_elements(const Mesh& mesh, const MeshFrame& frame) {
+    std::vector<std::int32_t> cells = mesh.elements_of(frame.type);
+    if (frame.mirrored)
+        for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) std::swap(cells[e + 1], cells[e + 2]);
+    return cells;
+}
+
+}  // namespace dmo
