@@ -25,6 +25,7 @@ nlohmann::json to_json(const OptimizeOptions& o) {
             {"iterations", o.max_iterations},
             {"tolerance", o.tolerance},
             {"stall_sweeps", o.stall_sweeps},
+            {"min_improvement", o.min_improvement},
             {"boundary", o.boundary == BoundaryMode::Slide ? "slide" : "fixed"},
             {"feature_angle", o.feature_angle},
             {"surface_tolerance", o.surface_tolerance},

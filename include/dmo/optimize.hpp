@@ -37,6 +37,10 @@ struct OptimizeOptions {
     /// did not rise and the mean rose by less than `tolerance`.
     double tolerance = 1e-4;
     int stall_sweeps = 3;
+    /// A vertex moves only if its quality (the minimum over its elements, in
+    /// metric units) rises by more than this; 0 = any strict improvement (the
+    /// paper's rule). A positive value skips negligible moves.
+    double min_improvement = 0.0;
     BoundaryMode boundary = BoundaryMode::Slide;
     /// Surface meshes: the exact surface the vertices must stay on. Without it the
     /// surface is estimated from the input mesh.

@@ -9,6 +9,9 @@
 //   Param start() const;                       parameter of the current position
 //   Param extent() const;                      one-ring extent per axis (grid half-extent = scale * extent)
 //   Vec3 map(const Param&) const;              parameter -> position
+// and an affine space (map(xi) = origin + sum_k xi[k] * axis(k)) also
+//   Vec3 origin; Vec3 axis(int k) const;
+// which lets a fast evaluator generate the candidate grid itself.
 #include <array>
 
 #include "dmo/mesh.hpp"
@@ -32,6 +35,7 @@ struct FlatSpace {
 
     Param start() const { return Param{}; }
     Param extent() const { return extents; }
+    Vec3 axis(int k) const { return axes[static_cast<std::size_t>(k)]; }
     Vec3 map(const Param& xi) const {
         // Zero axis components add exactly 0, so axis-aligned spaces keep the other coordinates exact.
         Vec3 p = origin;
@@ -51,6 +55,7 @@ struct VolumeSpace {
 
     Param start() const { return Param{}; }
     Param extent() const { return extents; }
+    Vec3 axis(int k) const { return {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0}; }
     Vec3 map(const Param& xi) const { return {origin[0] + xi[0], origin[1] + xi[1], origin[2] + xi[2]}; }
 };
 
@@ -65,6 +70,7 @@ struct PlaneXYSpace {
 
     Param start() const { return Param{}; }
     Param extent() const { return extents; }
+    Vec3 axis(int k) const { return k == 0 ? Vec3{1, 0, 0} : Vec3{0, sign, 0}; }
     Vec3 map(const Param& xi) const { return {origin[0] + xi[0], origin[1] + sign * xi[1], origin[2]}; }
 };
 

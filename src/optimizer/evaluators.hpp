@@ -53,8 +53,12 @@ public:
     }
 
     double current() { return at(current_); }
+    /// The metric value of a comparable score.
+    double to_quality(double s) const { return s; }
     double exact(const Vec3& x) { return at(x); }
-    void batch(const Vec3* xs, int count, double* out) {
+    /// Exact values for every candidate (the floor is not used: the general
+    /// path is the reference).
+    void batch(const Vec3* xs, int count, double* out, double /*floor*/ = 0, bool /*only_best*/ = false) {
         for (int i = 0; i < count; ++i) out[i] = at(xs[i]);
     }
 

@@ -70,6 +70,8 @@ public:
     }
 
     /// Comparable quality at x, in double: verifies a screened candidate.
+    /// The metric value of a comparable score.
+    double to_quality(double s) const { return to_mean_ratio(s); }
     double exact(const Vec3& x) const {
         const Vec3 y = x - origin_;
         const double y2 = static_cast<double>(kQuadratic) * norm2(y);
@@ -84,35 +86,33 @@ public:
 
     /// Screening scores of all candidates in single precision, in coordinates
     /// relative to the vertex and scaled to the one-ring size (scale-free).
-    void batch(const Vec3* xs, int count, double* out) {
-        const auto n = static_cast<std::size_t>(count);
-        batch_.load(xs, n, origin_, inv_scale_, kQuadratic);
-        q_.resize(n);
-        const float* __restrict yx = batch_.x.data();
-        const float* __restrict yy = batch_.y.data();
-        const float* __restrict yz = batch_.z.data();
-        const float* __restrict y2 = batch_.r2.data();
-        float* __restrict q = q_.data();
-        const std::size_t m = elements_.size();
-        // Blocks of kBlock candidates: within a block the coordinates and the
-        // running minima stay in registers while all elements stream past.
-        constexpr std::size_t kBlock = 64;
-        for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
-            const std::size_t len = std::min(kBlock, n - i0);
-            if (len == kBlock) {
-                block<kBlock>(m, yx + i0, yy + i0, yz + i0, y2 + i0, q + i0);
-            } else {
-                for (std::size_t i = i0; i < n; ++i) block<1>(m, yx + i, yy + i, yz + i, y2 + i, q + i);
-            }
-        }
-        for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(q[i]);
+    /// A candidate below `floor` (or, with `only_best`, below the best candidate
+    /// before it) may be reported with any value below that bound.
+    void batch(const Vec3* xs, int count, double* out, double floor = -std::numeric_limits<double>::infinity(),
+               bool only_best = false) {
+        batch_.load(xs, static_cast<std::size_t>(count), origin_, inv_scale_, kQuadratic);
+        screen_candidates<kBlock>(*this, static_cast<std::size_t>(count), floor, only_best, out);
     }
 
+    /// The best candidate of the grid `origin + offsets` (see GridOffsets) at or
+    /// above `floor`, screened in single precision.
+    template <int D>
+    ScreenedWinner grid_best(const Vec3& origin, const GridOffsets<D>& offsets, int n, double floor) {
+        batch_.template load_grid<D>(origin - origin_, offsets, n,
+                                     inv_scale_, kQuadratic);
+        return screen_candidates<kBlock>(*this, batch_.x.size(), floor, true);
+    }
+
+    /// Running minima over the elements of candidates i0..i0+B-1 (worst
+    /// elements first), stopping once all are below `floor`.
     template <std::size_t B>
-    void block(std::size_t m, const float* __restrict yx, const float* __restrict yy, const float* __restrict yz,
-               const float* __restrict y2, float* __restrict q) const {
-        float best[B];
+    void minima(std::size_t i0, float floor, float* __restrict best) const {
+        const float* __restrict yx = batch_.x.data() + i0;
+        const float* __restrict yy = batch_.y.data() + i0;
+        const float* __restrict yz = batch_.z.data() + i0;
+        const float* __restrict y2 = batch_.r2.data() + i0;
         for (std::size_t i = 0; i < B; ++i) best[i] = std::numeric_limits<float>::infinity();
+        const std::size_t m = elements_.size();
         for (std::size_t e = 0; e < m; ++e) {
             const float* g = &f_[8 * e];
             const float al = g[0], nx = g[1], ny = g[2], nz = g[3], sx = g[4], sy = g[5], sz = g[6], k = g[7];
@@ -123,8 +123,8 @@ public:
                 const float value = score_f(measure, sum_l2);
                 best[i] = value < best[i] ? value : best[i];  // branch-free select keeps the loop vectorisable
             }
+            if (!any_alive<B>(best, floor)) return;
         }
-        for (std::size_t i = 0; i < B; ++i) q[i] = best[i];
     }
 
     /// Mean ratio from a comparable score (for reporting and tests).
@@ -156,8 +156,10 @@ private:
         const double s2 = inv_scale_ * inv_scale_;
         const double measure_scale = Type == ElementType::Tetrahedron ? s2 * inv_scale_ : s2;
         f_.resize(8 * elements_.size());
+        // Worst first (the minimum does not depend on the order).
+        worst_first(elements_, [](const Element& e) { return score(e.alpha, e.k); }, order_);
         for (std::size_t i = 0; i < elements_.size(); ++i) {
-            const Element& e = elements_[i];
+            const Element& e = elements_[order_[i].second];
             float* f = &f_[8 * i];
             f[0] = static_cast<float>(e.alpha * measure_scale);
             f[1] = static_cast<float>(e.nx * measure_scale * scale);
@@ -174,8 +176,9 @@ private:
     double inv_scale_ = 1.0;
     std::vector<Element> elements_;
     std::vector<float> f_;
+    std::vector<std::pair<double, std::uint32_t>> order_;
     ScreeningBatch batch_;
-    std::vector<float> q_;
+    static constexpr std::size_t kBlock = 16;  ///< candidates per register block (two AVX vectors)
 };
 
 template <>

@@ -44,42 +44,36 @@ public:
 
     double current() const { return exact(origin_); }
 
+    /// The metric value of a comparable score.
+    double to_quality(double s) const { return to_mean_ratio(s); }
     double exact(const Vec3& x) const {
         const Vec3 y = x - origin_;
-        const double y2 = 2.0 * norm2(y);
         double q = std::numeric_limits<double>::infinity();
-        for (const Element& e : elements_) {
-            const Vec3 c = e.c0 - cross(y, e.d);
-            const double sum_l2 = y2 - 2.0 * dot(y, e.s) + e.k;
-            const double c2 = norm2(c);
-            const double signed_c2 = dot(c, e.n) >= 0 ? c2 : -c2;
-            q = std::min(q, signed_c2 / (sum_l2 * sum_l2));
-        }
+        for (const Element& e : elements_) q = std::min(q, score(e, y));
         return q;
     }
 
-    void batch(const Vec3* xs, int count, double* out) {
-        const auto n = static_cast<std::size_t>(count);
-        batch_.load(xs, n, origin_, inv_scale_, 2.0f);
-        q_.resize(n);
-        constexpr std::size_t kBlock = 32;
-        std::size_t i0 = 0;
-        for (; i0 + kBlock <= n; i0 += kBlock) block<kBlock>(i0);
-        for (; i0 < n; ++i0) block<1>(i0);
-        for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(q_[i]);
+    /// As FastMeanRatioEvaluator::batch: candidates below `floor` (or, with
+    /// `only_best`, below an earlier candidate) may report any value below it.
+    void batch(const Vec3* xs, int count, double* out, double floor = -std::numeric_limits<double>::infinity(),
+               bool only_best = false) {
+        batch_.load(xs, static_cast<std::size_t>(count), origin_, inv_scale_, 2.0f);
+        screen_candidates<kBlock>(*this, static_cast<std::size_t>(count), floor, only_best, out);
     }
 
-    /// Mean ratio from a comparable score: q|q| = 12 * score.
-    static double to_mean_ratio(double s) { return s >= 0 ? std::sqrt(12.0 * s) : -std::sqrt(-12.0 * s); }
+    /// As FastMeanRatioEvaluator::grid_best (flat candidate grids).
+    template <int D>
+    ScreenedWinner grid_best(const Vec3& origin, const GridOffsets<D>& offsets, int n, double floor) {
+        batch_.template load_grid<D>(origin - origin_, offsets, n, inv_scale_, 2.0f);
+        return screen_candidates<kBlock>(*this, batch_.x.size(), floor, true);
+    }
 
-private:
     template <std::size_t B>
-    void block(std::size_t i0) {
+    void minima(std::size_t i0, float floor, float* __restrict best) const {
         const float* __restrict yx = batch_.x.data() + i0;
         const float* __restrict yy = batch_.y.data() + i0;
         const float* __restrict yz = batch_.z.data() + i0;
         const float* __restrict y2 = batch_.r2.data() + i0;
-        float best[B];
         for (std::size_t i = 0; i < B; ++i) best[i] = std::numeric_limits<float>::infinity();
         for (std::size_t e = 0; e < elements_.size(); ++e) {
             const float* g = &f_[13 * e];
@@ -96,8 +90,20 @@ private:
                 const float value = signed_c2 / (sum_l2 * sum_l2);
                 best[i] = value < best[i] ? value : best[i];  // branch-free select keeps the loop vectorisable
             }
+            if (!any_alive<B>(best, floor)) return;
         }
-        for (std::size_t i = 0; i < B; ++i) q_[i0 + i] = best[i];
+    }
+
+    /// Mean ratio from a comparable score: q|q| = 12 * score.
+    static double to_mean_ratio(double s) { return s >= 0 ? std::sqrt(12.0 * s) : -std::sqrt(-12.0 * s); }
+
+private:
+    static double score(const Element& e, const Vec3& y) {
+        const Vec3 c = e.c0 - cross(y, e.d);
+        const double sum_l2 = 2.0 * norm2(y) - 2.0 * dot(y, e.s) + e.k;
+        const double c2 = norm2(c);
+        const double signed_c2 = dot(c, e.n) >= 0 ? c2 : -c2;
+        return signed_c2 / (sum_l2 * sum_l2);
     }
 
     // Scaled to the one-ring size so single precision sees O(1) values.
@@ -105,8 +111,10 @@ private:
         inv_scale_ = inverse_ring_scale(elements_);
         const double s2 = inv_scale_ * inv_scale_;
         f_.resize(13 * elements_.size());
+        // Worst first, so that pruned candidates stop early.
+        worst_first(elements_, [](const Element& e) { return score(e, Vec3{}); }, order_);
         for (std::size_t i = 0; i < elements_.size(); ++i) {
-            const Element& e = elements_[i];
+            const Element& e = elements_[order_[i].second];
             float* f = &f_[13 * i];
             for (int c = 0; c < 3; ++c) {
                 f[c] = static_cast<float>(e.c0[c] * s2);
@@ -122,8 +130,9 @@ private:
     double inv_scale_ = 1.0;
     std::vector<Element> elements_;
     std::vector<float> f_;
+    std::vector<std::pair<double, std::uint32_t>> order_;
+    static constexpr std::size_t kBlock = 16;
     ScreeningBatch batch_;
-    std::vector<float> q_;
 };
 
 }  // namespace dmo

@@ -35,6 +35,7 @@ void check_options(const OptimizeOptions& o) {
     if (!(o.initial_scale > 0) || !std::isfinite(o.initial_scale)) throw OptionError("initial scale must be positive");
     if (o.max_iterations < 0) throw OptionError("iterations must not be negative");
     if (!(o.tolerance >= 0)) throw OptionError("tolerance must not be negative");
+    if (!(o.min_improvement >= 0)) throw OptionError("min_improvement must not be negative");
     if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) throw OptionError("feature angle must be within [0, 180] degrees");
     if (o.threads < 0) throw OptionError("threads must not be negative");
     if (o.max_recenters < 0) throw OptionError("max_recenters must not be negative");
@@ -136,9 +137,16 @@ CurveSpace curve_space(Context& c, std::int32_t v) {
 
 // Moves v to an improving search result; returns the move relative to the
 // local edge length (0 when the vertex stays).
-template <int D>
-double accept(Context& c, std::int32_t v, const SearchResult<D>& r) {
-    if (!r.improved) return 0.0;
+// Whether a search result is worth the move (options.min_improvement).
+template <int D, class Evaluator>
+bool moves(const Context& c, const SearchResult<D>& r, const Evaluator& eval) {
+    return r.improved && (c.options.min_improvement <= 0 ||
+                          eval.to_quality(r.quality) - eval.to_quality(r.start_quality) > c.options.min_improvement);
+}
+
+template <int D, class Evaluator>
+double accept(Context& c, std::int32_t v, const SearchResult<D>& r, const Evaluator& eval) {
+    if (!moves(c, r, eval)) return 0.0;
     const double move = norm(r.position - c.mesh.points[v]) / c.local_length[v];
     c.mesh.points[v] = r.position;
     return move;
@@ -152,13 +160,13 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
         const EstimatedSurfaceSpace space = estimated_surface_space(c, v);
         eval.gather(c.topology, c.mesh.points, v, c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
-        if (r.improved) c.nearest[v] = c.model->nearest_original(r.position, space.k);
-        return accept(c, v, r);
+        if (moves(c, r, eval)) c.nearest[v] = c.model->nearest_original(r.position, space.k);
+        return accept(c, v, r, eval);
     }
     if (role == VertexRole::Surface) {
         // Folding is measured against each element's input normal.
         eval.gather(c.topology, c.mesh.points, v, c.options.surface->normal(c.mesh.points[v]), normals(c));
-        return accept(c, v, search_vertex(given_surface_space(c, v), eval, c.search, scratch));
+        return accept(c, v, search_vertex(given_surface_space(c, v), eval, c.search, scratch), eval);
     }
     if (role == VertexRole::Feature || role == VertexRole::Curve) {
         // Polylines of the input (planar boundaries, surface feature lines): the
@@ -177,8 +185,8 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
             eval.gather(c.topology, c.mesh.points, v, c.frame.normal);
             r = search_vertex(static_cast<const CurveSpace&>(space), eval, c.search, scratch);
         }
-        if (r.improved) c.roles.curves.position[v].s = r.param[0];
-        return accept(c, v, r);
+        if (moves(c, r, eval)) c.roles.curves.position[v].s = r.param[0];
+        return accept(c, v, r, eval);
     }
     eval.gather(c.topology, c.mesh.points, v, c.frame.normal);
     if (c.topology.type == ElementType::Tetrahedron) {
@@ -186,7 +194,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
         space.origin = c.mesh.points[v];
         for (std::int32_t w : c.topology.vertex_neighbors.row(v))
             for (int k = 0; k < 3; ++k) space.extents[k] = std::max(space.extents[k], std::abs(c.mesh.points[w][k] - space.origin[k]));
-        return accept(c, v, search_vertex(space, eval, c.search, scratch));
+        return accept(c, v, search_vertex(space, eval, c.search, scratch), eval);
     }
     const FlatSpace<2> flat = flat_space<2>(c, v, c.axes2);
     if (c.frame.normal[0] == 0 && c.frame.normal[1] == 0) {
@@ -194,9 +202,9 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
         space.origin = flat.origin;
         space.sign = c.axes2[1][1];
         space.extents = flat.extents;
-        return accept(c, v, search_vertex(space, eval, c.search, scratch));
+        return accept(c, v, search_vertex(space, eval, c.search, scratch), eval);
     }
-    return accept(c, v, search_vertex(flat, eval, c.search, scratch));
+    return accept(c, v, search_vertex(flat, eval, c.search, scratch), eval);
 }
 
 // Normal that 2D element orientation is measured against: the plane's, or the

@@ -4,8 +4,10 @@
 //
 // The evaluator provides
 //   double current() ;                                      quality at the vertex's stored position
-//   void batch(const Vec3* xs, int count, double* out) ;    vertex quality at each candidate (may be screened
-//                                                           at lower precision)
+//   void batch(const Vec3* xs, int count, double* out,     vertex quality at each candidate (may be screened
+//              double floor, bool only_best) ;             at lower precision); a candidate below `floor`, or
+//                                                           with `only_best` below an earlier candidate, may
+//                                                           be reported with any value below that bound
 //   double exact(const Vec3& x) ;                          vertex quality at x at full precision
 // and a space may provide `bool admissible(const Vec3&) const`: a screened
 // winner that is not admissible is dropped for the next best.
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "dmo/mesh.hpp"
+#include "optimizer/screening_batch.hpp"
 
 namespace dmo {
 
@@ -59,6 +62,25 @@ inline int argmax(const std::vector<double>& q, int count) {
     return best;
 }
 
+/// All n^D candidates of a level (last axis fastest), mapped by the space.
+template <class Space, class Axes>
+void generate(const Space& space, const Axes& axis, int n, Vec3* out) {
+    constexpr int D = Space::dims;
+    if constexpr (D == 1) {
+        for (int i = 0; i < n; ++i) out[i] = space.map({axis[0][static_cast<std::size_t>(i)]});
+    } else if constexpr (D == 2) {
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                *out++ = space.map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)]});
+    } else {
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                for (int l = 0; l < n; ++l)
+                    *out++ = space.map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)],
+                                        axis[2][static_cast<std::size_t>(l)]});
+    }
+}
+
 template <class Space, class Evaluator>
 SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, const SearchParams& p,
                                         SearchScratch& scratch) {
@@ -84,33 +106,50 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
         for (int k = 0; k < D; ++k)
             for (int i = 0; i < p.n; ++i)
                 axis[k][static_cast<std::size_t>(i)] = center[k] + half[k] * unit[static_cast<std::size_t>(i)];
-        Vec3* out = scratch.positions.data();
-        if constexpr (D == 1) {
-            for (int i = 0; i < p.n; ++i) out[i] = space.map({axis[0][static_cast<std::size_t>(i)]});
-        } else if constexpr (D == 2) {
-            for (int i = 0; i < p.n; ++i)
-                for (int j = 0; j < p.n; ++j)
-                    *out++ = space.map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)]});
-        } else {
-            for (int i = 0; i < p.n; ++i)
-                for (int j = 0; j < p.n; ++j)
-                    for (int l = 0; l < p.n; ++l)
-                        *out++ = space.map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)],
-                                            axis[2][static_cast<std::size_t>(l)]});
-        }
-        eval.batch(scratch.positions.data(), count, scratch.qualities.data());
-        int best = argmax(scratch.qualities, count);
-        if constexpr (requires(const Space& s, const Vec3& x) { s.admissible(x); }) {
-            // Spaces that constrain where a vertex may go (e.g. near the input
-            // surface) are asked lazily: only the winner, then the next best.
-            while (scratch.qualities[static_cast<std::size_t>(best)] > result.quality &&
-                   !space.admissible(scratch.positions[static_cast<std::size_t>(best)])) {
-                scratch.qualities[static_cast<std::size_t>(best)] = -std::numeric_limits<double>::infinity();
-                best = argmax(scratch.qualities, count);
+        constexpr bool constrained = requires(const Space& s, const Vec3& x) { s.admissible(x); };
+        int best = -1;
+        double screened = -std::numeric_limits<double>::infinity();
+        if constexpr (!constrained && requires(const Space& s, Evaluator& e, const GridOffsets<D>& o) {
+                          s.axis(0);
+                          e.template grid_best<D>(s.origin, o, 1, 0.0);
+                      }) {
+            // Affine space and a fast evaluator: the evaluator generates the
+            // grid itself and returns only the winner at or above the current
+            // quality; only that candidate is mapped in double.
+            GridOffsets<D> offsets;
+            for (int k = 0; k < D; ++k) {
+                const Vec3 a = space.axis(k);
+                for (int i = 0; i < p.n; ++i)
+                    offsets[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] = axis[k][static_cast<std::size_t>(i)] * a;
             }
+            const ScreenedWinner w = eval.template grid_best<D>(space.origin, offsets, p.n, result.quality);
+            best = w.index;
+            if (best >= 0) {
+                typename Space::Param xi{};
+                int rest = best;
+                for (int k = D - 1; k >= 0; --k, rest /= p.n) xi[k] = axis[k][static_cast<std::size_t>(rest % p.n)];
+                scratch.positions[static_cast<std::size_t>(best)] = space.map(xi);
+                screened = static_cast<double>(w.value);
+            }
+        } else {
+            generate(space, axis, p.n, scratch.positions.data());
+            // Only candidates that beat the current quality matter; without an
+            // admissible() check only the winner does (no next best is needed).
+            eval.batch(scratch.positions.data(), count, scratch.qualities.data(), result.quality, !constrained);
+            best = argmax(scratch.qualities, count);
+            if constexpr (constrained) {
+                // Spaces that constrain where a vertex may go (e.g. near the input
+                // surface) are asked lazily: only the winner, then the next best.
+                while (scratch.qualities[static_cast<std::size_t>(best)] > result.quality &&
+                       !space.admissible(scratch.positions[static_cast<std::size_t>(best)])) {
+                    scratch.qualities[static_cast<std::size_t>(best)] = -std::numeric_limits<double>::infinity();
+                    best = argmax(scratch.qualities, count);
+                }
+            }
+            screened = scratch.qualities[static_cast<std::size_t>(best)];
         }
         // The screened winner is accepted only if it strictly improves in full precision.
-        const double verified = scratch.qualities[static_cast<std::size_t>(best)] > -std::numeric_limits<double>::infinity()
+        const double verified = best >= 0 && screened > -std::numeric_limits<double>::infinity()
                                     ? eval.exact(scratch.positions[static_cast<std::size_t>(best)])
                                     : result.quality;
         if (verified > result.quality) {

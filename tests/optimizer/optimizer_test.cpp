@@ -139,6 +139,23 @@ TEST(Optimizer, ActiveSetChangesNothingButWork) {
     EXPECT_LE(ra.vertex_updates, rb.vertex_updates);
 }
 
+TEST(Optimizer, MinImprovementSkipsSmallMoves) {
+    const Mesh input = test::jittered_tet_cube(5, 0.35);
+    OptimizeOptions o = quick(1);
+    o.boundary = BoundaryMode::Fixed;
+    Mesh a = input, b = input, c = input;
+    const OptimizeReport any = optimize(a, o);
+    o.min_improvement = 0.02;
+    const OptimizeReport some = optimize(b, o);
+    EXPECT_LT(some.history[0].moved, any.history[0].moved);
+    EXPECT_GT(some.history[0].moved, 0u);
+    EXPECT_GE(min_quality(b), min_quality(input));
+    o.min_improvement = 10.0;  // no mean-ratio gain can exceed 1
+    const OptimizeReport none = optimize(c, o);
+    EXPECT_EQ(none.history[0].moved, 0u);
+    EXPECT_EQ(c.points, input.points);
+}
+
 TEST(Optimizer, MirroredTetConventionIsDetected) {
     Mesh a = test::jittered_tet_cube(3, 0.3);
     Mesh b = a;
