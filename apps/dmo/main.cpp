@@ -88,7 +88,7 @@ struct OptimizeArgs {
     std::string boundary, metric = "mean_ratio", report, surface;
     double surface_tolerance = 0.05, surface_tolerance_diagonal = 5e-4;
     int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 3, max_recenters = 4;
-    double tolerance = 1e-4, feature_angle = 40.0, min_improvement = 0.0;
+    double tolerance = 1e-4, feature_angle = 40.0, min_improvement = 0.0, focus = 0.1;
     bool quiet = false;
 };
 
@@ -105,6 +105,7 @@ int run_optimize(const OptimizeArgs& a) {
     o.tolerance = a.tolerance;
     o.stall_sweeps = a.stall_sweeps;
     o.min_improvement = a.min_improvement;
+    o.focus = a.focus;
     o.max_recenters = a.max_recenters;
     o.feature_angle = a.feature_angle;
     o.min_feature_edges = a.min_feature_edges;
@@ -170,6 +171,7 @@ int run_optimize(const OptimizeArgs& a) {
         if (geometry.relative_volume) j["geometry"]["relative_volume"] = *geometry.relative_volume;
         j["timing"] = {{"seconds", seconds},
                        {"optimizer_seconds", r.seconds},
+                       {"setup_seconds", r.setup_seconds},
                        {"vertex_updates", r.vertex_updates},
                        {"updates_per_second", seconds > 0 ? static_cast<double>(r.vertex_updates) / seconds : 0.0}};
         const std::string text = j.dump(2) + "\n";
@@ -252,6 +254,9 @@ int main(int argc, char** argv) {
                          "Stop after this many sweeps without a gain in minimum (over elements that can change) or mean quality (default 3)");
     optimize->add_option("--min-improvement", opt.min_improvement,
                          "A vertex moves only if its quality rises by more than this (default 0: any improvement)");
+    optimize->add_option("--focus", opt.focus,
+                         "After the first sweep, optimise only vertices whose quality is below the current minimum "
+                         "plus this (default 0.1; 0 = every vertex in every sweep)");
     optimize->add_option("--max-recenters", opt.max_recenters,
                          "Border re-centrings allowed per vertex update (default 4)");
     optimize->add_option("--feature-angle", opt.feature_angle,

@@ -26,6 +26,7 @@ nlohmann::json to_json(const OptimizeOptions& o) {
             {"tolerance", o.tolerance},
             {"stall_sweeps", o.stall_sweeps},
             {"min_improvement", o.min_improvement},
+            {"focus", o.focus},
             {"boundary", o.boundary == BoundaryMode::Slide ? "slide" : "fixed"},
             {"feature_angle", o.feature_angle},
             {"surface_tolerance", o.surface_tolerance},
@@ -45,12 +46,14 @@ nlohmann::json to_json(const OptimizeReport& r) {
                            {"mean", s.mean_quality},
                            {"updates", s.updates},
                            {"moved", s.moved},
-                           {"max_relative_move", s.max_relative_move}});
+                           {"max_relative_move", s.max_relative_move},
+                           {"seconds", s.seconds}});
     const VertexCounts& v = r.vertices;
     return {{"iterations", r.iterations},
             {"stop_reason", r.stop_reason},
             {"colors", r.colors},
             {"threads", r.threads},
+            {"setup_seconds", r.setup_seconds},
             {"vertices",
              {{"interior", v.interior},
               {"boundary_sliding", v.boundary_sliding},

@@ -41,6 +41,12 @@ struct OptimizeOptions {
     /// metric units) rises by more than this; 0 = any strict improvement (the
     /// paper's rule). A positive value skips negligible moves.
     double min_improvement = 0.0;
+    /// After the first sweep (every movable vertex), only vertices whose quality
+    /// (the minimum over their elements) is below the current minimum + `focus`
+    /// are optimised: the work goes where the worst elements are, and good
+    /// regions are not traded down for negligible gains. <= 0: every vertex in
+    /// every sweep (the paper's sweeps).
+    double focus = 0.1;
     BoundaryMode boundary = BoundaryMode::Slide;
     /// Surface meshes: the exact surface the vertices must stay on. Without it the
     /// surface is estimated from the input mesh.
@@ -70,6 +76,7 @@ struct SweepRecord {
     std::size_t updates = 0;  ///< vertex optimisations performed in the sweep
     std::size_t moved = 0;    ///< vertices that moved
     double max_relative_move = 0;
+    double seconds = 0;       ///< wall time of the sweep (including its quality evaluation)
 };
 
 struct VertexCounts {
@@ -84,6 +91,7 @@ struct OptimizeReport {
     int iterations = 0;               ///< sweeps performed
     std::size_t vertex_updates = 0;   ///< vertex optimisations performed (skipped vertices not counted)
     double seconds = 0;               ///< wall time: set-up, colouring and all sweeps
+    double setup_seconds = 0;         ///< of which set-up: topology, roles, surface estimate, colouring
     int colors = 0;
     int threads = 1;
     std::string stop_reason;          ///< "converged: ...", "stalled: ...", or "iteration cap"

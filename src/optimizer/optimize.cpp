@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -36,6 +37,7 @@ void check_options(const OptimizeOptions& o) {
     if (o.max_iterations < 0) throw OptionError("iterations must not be negative");
     if (!(o.tolerance >= 0)) throw OptionError("tolerance must not be negative");
     if (!(o.min_improvement >= 0)) throw OptionError("min_improvement must not be negative");
+    if (std::isnan(o.focus)) throw OptionError("focus must be a number");
     if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) throw OptionError("feature angle must be within [0, 180] degrees");
     if (o.threads < 0) throw OptionError("threads must not be negative");
     if (o.max_recenters < 0) throw OptionError("max_recenters must not be negative");
@@ -213,21 +215,29 @@ Vec3 reference_normal(const Context& c, std::size_t element) {
     return c.element_normal.empty() ? c.frame.normal : c.element_normal[element];
 }
 
-std::vector<double> qualities(const Context& c) {
-    const std::size_t m = c.topology.element_count();
-    std::vector<double> q(m);
+double element_q(const Context& c, std::size_t e) {
     const int k = c.topology.nodes;
-    const UserMetric* user = c.options.user_metric ? &c.options.user_metric : nullptr;
+    Vec3 p[4];
+    for (int j = 0; j < k; ++j) p[j] = c.mesh.points[c.topology.elements[e * static_cast<std::size_t>(k) + j]];
+    const std::span<const Vec3> view(p, static_cast<std::size_t>(k));
+    const Vec3 n = reference_normal(c, e);
+    return c.options.user_metric ? c.options.user_metric(c.topology.type, view, n)
+                                 : element_quality(c.options.metric, c.topology.type, view, n);
+}
+
+std::vector<double> qualities(const Context& c) {
+    std::vector<double> q(c.topology.element_count());
 #pragma omp parallel for schedule(static) num_threads(resolve_threads(c.options.threads))
-    for (std::int64_t e = 0; e < static_cast<std::int64_t>(m); ++e) {
-        Vec3 p[4];
-        for (int j = 0; j < k; ++j) p[j] = c.mesh.points[c.topology.elements[static_cast<std::size_t>(e) * k + j]];
-        const std::span<const Vec3> view(p, static_cast<std::size_t>(k));
-        const Vec3 n = reference_normal(c, static_cast<std::size_t>(e));
-        q[static_cast<std::size_t>(e)] =
-            user ? (*user)(c.topology.type, view, n) : element_quality(c.options.metric, c.topology.type, view, n);
-    }
+    for (std::int64_t e = 0; e < static_cast<std::int64_t>(q.size()); ++e)
+        q[static_cast<std::size_t>(e)] = element_q(c, static_cast<std::size_t>(e));
     return q;
+}
+
+// Recomputes the elements flagged in `dirty`.
+void update_qualities(const Context& c, std::vector<double>& q, const std::vector<std::uint8_t>& dirty) {
+#pragma omp parallel for schedule(static) num_threads(resolve_threads(c.options.threads))
+    for (std::int64_t e = 0; e < static_cast<std::int64_t>(q.size()); ++e)
+        if (dirty[static_cast<std::size_t>(e)]) q[static_cast<std::size_t>(e)] = element_q(c, static_cast<std::size_t>(e));
 }
 
 std::pair<double, double> min_mean(const std::vector<double>& q) {
@@ -328,14 +338,30 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     const ElementType fast = fast_ok ? c.frame.type : ElementType::Point;
     int stalled = 0;
     report.stop_reason = "iteration cap";
+    // Focus (after the first sweep): only vertices whose quality is within
+    // options.focus of the current minimum are optimised.
+    std::vector<double> vertex_q(mesh.points.size(), -std::numeric_limits<double>::infinity());
+    double focus_below = std::numeric_limits<double>::infinity();
+    std::vector<std::uint8_t> moved_flag(mesh.points.size(), 0), dirty(c.topology.element_count(), 0);
+    report.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int sweep = 1; sweep <= options.max_iterations; ++sweep) {
+        const auto sweep_start = std::chrono::steady_clock::now();
         SweepRecord rec;
         rec.sweep = sweep;
+        // Vertices due at the start of the sweep (more become due as their
+        // neighbours move); a vertex left out by the focus stays active.
+        const auto due = [&](std::int32_t v) {
+            return (!options.active_set || active[v].load(std::memory_order_relaxed)) && vertex_q[v] < focus_below;
+        };
+        std::size_t due_at_start = 0;
+        for (std::size_t v = 0; v < movable.size(); ++v) due_at_start += movable[v] && due(static_cast<std::int32_t>(v));
         std::size_t updates = 0, moved = 0;
         double max_move = 0;
         // One parallel region per sweep; the implicit barrier after each colour
         // keeps colours apart (vertices of one colour never read each other).
-#pragma omp parallel num_threads(threads) reduction(+ : updates, moved) reduction(max : max_move)
+        // Small sweeps run on one thread: the result is the same, the barriers cost more than the work.
+        const int sweep_threads = due_at_start < 1024 ? 1 : threads;
+#pragma omp parallel num_threads(sweep_threads) reduction(+ : updates, moved) reduction(max : max_move)
         {
             GeneralEvaluator eval = prototype;
             FastMeanRatioEvaluator<ElementType::Tetrahedron> fast_tet;
@@ -346,7 +372,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
 #pragma omp for schedule(dynamic, 64)
                 for (std::int64_t i = 0; i < static_cast<std::int64_t>(group.size()); ++i) {
                     const std::int32_t v = group[static_cast<std::size_t>(i)];
-                    if (options.active_set && !active[v].load(std::memory_order_relaxed)) continue;
+                    if (!due(v)) continue;
                     active[v].store(0, std::memory_order_relaxed);
                     ++updates;
                     const double move = fast == ElementType::Tetrahedron ? update_vertex(c, v, fast_tet, scratch)
@@ -355,6 +381,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
                                                                          : update_vertex(c, v, eval, scratch);
                     if (move <= 0) continue;
                     ++moved;
+                    moved_flag[v] = 1;
                     max_move = std::max(max_move, move);
                     active[v].store(1, std::memory_order_relaxed);
                     for (std::int32_t w : c.topology.vertex_neighbors.row(v))
@@ -365,8 +392,28 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
         rec.updates = updates;
         rec.moved = moved;
         rec.max_relative_move = max_move;
-        q = qualities(c);
+        // Only the elements of vertices that moved change.
+        for (std::size_t v = 0; v < moved_flag.size(); ++v) {
+            if (!moved_flag[v]) continue;
+            moved_flag[v] = 0;
+            for (std::int32_t e : c.topology.vertex_elements.row(v)) dirty[static_cast<std::size_t>(e)] = 1;
+        }
+        update_qualities(c, q, dirty);
         std::tie(rec.min_quality, rec.mean_quality) = min_mean(q);
+        const double changeable_min = movable_min(q, changeable);
+        if (options.focus > 0) {
+            for (std::size_t v = 0; v < vertex_q.size(); ++v) {
+                if (sweep > 1 && !std::any_of(c.topology.vertex_elements.row(v).begin(), c.topology.vertex_elements.row(v).end(),
+                                              [&](std::int32_t e) { return dirty[static_cast<std::size_t>(e)] != 0; }))
+                    continue;
+                double vq = std::numeric_limits<double>::infinity();
+                for (std::int32_t e : c.topology.vertex_elements.row(v)) vq = std::min(vq, q[static_cast<std::size_t>(e)]);
+                vertex_q[v] = vq;
+            }
+            focus_below = changeable_min + options.focus;
+        }
+        std::fill(dirty.begin(), dirty.end(), 0);
+        rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sweep_start).count();
         report.vertex_updates += rec.updates;
         report.iterations = sweep;
         report.history.push_back(rec);
@@ -375,7 +422,6 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
             report.stop_reason = "converged: no vertex moved more than the tolerance";
             break;
         }
-        const double changeable_min = movable_min(q, changeable);
         const bool no_gain = changeable_min <= last_min && rec.mean_quality - last_mean < options.tolerance;
         stalled = no_gain ? stalled + 1 : 0;
         last_min = std::max(last_min, changeable_min);

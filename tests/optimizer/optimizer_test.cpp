@@ -139,6 +139,23 @@ TEST(Optimizer, ActiveSetChangesNothingButWork) {
     EXPECT_LE(ra.vertex_updates, rb.vertex_updates);
 }
 
+TEST(Optimizer, FocusWorksOnTheWorstVerticesAndKeepsTheMeanHigher) {
+    const Mesh input = test::jittered_tet_cube(6, 0.35);
+    OptimizeOptions o = quick(8);
+    o.boundary = BoundaryMode::Fixed;
+    Mesh all = input, focused = input;
+    o.focus = 0;
+    const OptimizeReport ra = optimize(all, o);
+    o.focus = 0.1;
+    const OptimizeReport rf = optimize(focused, o);
+    EXPECT_EQ(rf.history[0].updates, ra.history[0].updates);  // the first sweep visits every vertex
+    ASSERT_GE(rf.history.size(), 2u);
+    EXPECT_LT(rf.history[1].updates, ra.history[1].updates / 2);
+    EXPECT_GE(min_quality(focused), min_quality(input));
+    EXPECT_GT(rf.history.back().mean_quality, ra.history.back().mean_quality);
+    EXPECT_EQ(rf.inverted_after, 0u);
+}
+
 TEST(Optimizer, MinImprovementSkipsSmallMoves) {
     const Mesh input = test::jittered_tet_cube(5, 0.35);
     OptimizeOptions o = quick(1);
