@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <utility>
 
 namespace dmo {
 namespace {
@@ -62,12 +64,6 @@ int element_facets(ElementType type, const std::int32_t* e, std::array<std::arra
     }
 }
 
-struct FacetKey {
-    std::array<std::int32_t, 3> sorted;
-    std::array<std::int32_t, 3> oriented;
-    bool operator<(const FacetKey& o) const { return sorted < o.sorted; }
-};
-
 }  // namespace
 
 Topology build_topology(ElementType type, std::vector<std::int32_t> elements, std::size_t vertex_count) {
@@ -80,46 +76,59 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     t.on_boundary.assign(vertex_count, 0);
     t.non_manifold.assign(vertex_count, 0);
 
-    // Sort all facets by their vertex set; runs of length 1 are boundary, > 2 non-manifold.
+    // Group facets by their vertex set; groups of 1 are boundary, > 2 non-manifold.
+    // Facets are bucketed by their smallest vertex (counting sort), then
+    // sorted within a bucket by a 64-bit key of the other two: the same order
+    // as one global sort of the vertex triples, in near-linear time.
     const int facet_nodes = type == ElementType::Tetrahedron ? 3 : 2;
-    std::vector<FacetKey> facets;
-    facets.reserve(t.element_count() * 4);
+    const std::size_t m = t.element_count();
     std::array<std::array<std::int32_t, 3>, 4> local{};
-    for (std::size_t e = 0; e < t.element_count(); ++e) {
-        const int count = element_facets(type, &t.elements[e * t.nodes], local);
-        for (int f = 0; f < count; ++f) {
-            FacetKey key{local[f], local[f]};
-            std::sort(key.sorted.begin(), key.sorted.begin() + facet_nodes);
-            facets.push_back(key);
+    const int per_element = type == ElementType::Triangle ? 3 : (type == ElementType::Tetrahedron || type == ElementType::Quad) ? 4 : 0;
+    const std::size_t facet_count = m * static_cast<std::size_t>(per_element);
+    std::vector<std::size_t> start(vertex_count + 1, 0);
+    std::vector<std::array<std::int32_t, 3>> sorted(facet_count);
+    for (std::size_t e = 0; e < m; ++e) {
+        element_facets(type, &t.elements[e * t.nodes], local);
+        for (int f = 0; f < per_element; ++f) {
+            std::array<std::int32_t, 3> key = local[f];
+            std::sort(key.begin(), key.begin() + facet_nodes);
+            sorted[e * static_cast<std::size_t>(per_element) + static_cast<std::size_t>(f)] = key;
+            ++start[static_cast<std::size_t>(key[0]) + 1];
         }
     }
-    // Counting sort by the smallest vertex, then small sorts per bucket: the
-    // same order as one global sort, in near-linear time.
+    for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+    // (key of the other vertices, facet index) per bucket
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> order(facet_count);
     {
-        std::vector<std::size_t> start(vertex_count + 1, 0);
-        for (const FacetKey& f : facets) ++start[static_cast<std::size_t>(f.sorted[0]) + 1];
-        for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
-        std::vector<FacetKey> bucketed(facets.size());
         std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-        for (const FacetKey& f : facets) bucketed[fill[static_cast<std::size_t>(f.sorted[0])]++] = f;
-        for (std::size_t v = 0; v < vertex_count; ++v)
-            std::sort(bucketed.begin() + static_cast<std::ptrdiff_t>(start[v]), bucketed.begin() + static_cast<std::ptrdiff_t>(start[v + 1]));
-        facets = std::move(bucketed);
-    }
-    for (std::size_t i = 0; i < facets.size();) {
-        std::size_t j = i + 1;
-        while (j < facets.size() && facets[j].sorted == facets[i].sorted) ++j;
-        const std::size_t run = j - i;
-        if (run == 1) {
-            for (int k = 0; k < facet_nodes; ++k) {
-                t.boundary_facets.push_back(facets[i].oriented[k]);
-                t.on_boundary[facets[i].oriented[k]] = 1;
-            }
-        } else if (run > 2) {
-            ++t.non_manifold_facets;
-            for (int k = 0; k < facet_nodes; ++k) t.non_manifold[facets[i].sorted[k]] = 1;
+        for (std::size_t i = 0; i < facet_count; ++i) {
+            const auto& k = sorted[i];
+            const std::uint64_t rest = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k[1])) << 32) |
+                                       (facet_nodes == 3 ? static_cast<std::uint32_t>(k[2]) : 0u);
+            order[fill[static_cast<std::size_t>(k[0])]++] = {rest, static_cast<std::uint32_t>(i)};
         }
-        i = j;
+    }
+    for (std::size_t v = 0; v < vertex_count; ++v)
+        std::sort(order.begin() + static_cast<std::ptrdiff_t>(start[v]), order.begin() + static_cast<std::ptrdiff_t>(start[v + 1]));
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+        for (std::size_t i = start[v]; i < start[v + 1];) {
+            std::size_t j = i + 1;
+            while (j < start[v + 1] && order[j].first == order[i].first) ++j;
+            const std::size_t run = j - i;
+            const std::uint32_t facet = order[i].second;
+            if (run == 1) {
+                element_facets(type, &t.elements[(facet / static_cast<std::uint32_t>(per_element)) * static_cast<std::size_t>(t.nodes)], local);
+                const auto& oriented = local[facet % static_cast<std::uint32_t>(per_element)];
+                for (int k = 0; k < facet_nodes; ++k) {
+                    t.boundary_facets.push_back(oriented[k]);
+                    t.on_boundary[oriented[k]] = 1;
+                }
+            } else if (run > 2) {
+                ++t.non_manifold_facets;
+                for (int k = 0; k < facet_nodes; ++k) t.non_manifold[sorted[facet][k]] = 1;
+            }
+            i = j;
+        }
     }
     return t;
 }
