@@ -2,6 +2,7 @@
 //
 // Exit codes: 0 success; 1 unexpected internal error; 2 invalid command line
 // or options; 3 unreadable or invalid input mesh; 4 output could not be written.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -169,6 +170,13 @@ int run_optimize(const OptimizeArgs& a) {
                          {"max_vertex_move_relative", geometry.diagonal > 0 ? geometry.max_vertex_move / geometry.diagonal : 0.0},
                          {"bounding_box_diagonal", geometry.diagonal}};
         if (geometry.relative_volume) j["geometry"]["relative_volume"] = *geometry.relative_volume;
+        // Peak resident memory of the whole command so far (reading, the input
+        // copy kept for the geometry report, optimisation), per element.
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        const double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux: kilobytes
+        j["memory"] = {{"peak_rss_bytes", peak_bytes},
+                       {"peak_bytes_per_element", q_after.empty() ? 0.0 : peak_bytes / static_cast<double>(q_after.size())}};
         j["timing"] = {{"seconds", seconds},
                        {"optimizer_seconds", r.seconds},
                        {"setup_seconds", r.setup_seconds},

@@ -76,56 +76,48 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     t.on_boundary.assign(vertex_count, 0);
     t.non_manifold.assign(vertex_count, 0);
 
-    // Group facets by their vertex set; groups of 1 are boundary, > 2 non-manifold.
-    // Facets are bucketed by their smallest vertex (counting sort), then
-    // sorted within a bucket by a 64-bit key of the other two: the same order
-    // as one global sort of the vertex triples, in near-linear time.
+    // Group facets by their vertex set; groups of 1 are boundary, > 2
+    // non-manifold. Each facet is visited once, from its smallest vertex v,
+    // through v's elements, and matched within v's small list by a 64-bit key
+    // of its other vertices: no mesh-sized temporaries, and the same order as
+    // one global sort of the sorted vertex triples.
     const int facet_nodes = type == ElementType::Tetrahedron ? 3 : 2;
-    const std::size_t m = t.element_count();
     std::array<std::array<std::int32_t, 3>, 4> local{};
-    const int per_element = type == ElementType::Triangle ? 3 : (type == ElementType::Tetrahedron || type == ElementType::Quad) ? 4 : 0;
-    const std::size_t facet_count = m * static_cast<std::size_t>(per_element);
-    std::vector<std::size_t> start(vertex_count + 1, 0);
-    std::vector<std::array<std::int32_t, 3>> sorted(facet_count);
-    for (std::size_t e = 0; e < m; ++e) {
-        element_facets(type, &t.elements[e * t.nodes], local);
-        for (int f = 0; f < per_element; ++f) {
-            std::array<std::int32_t, 3> key = local[f];
-            std::sort(key.begin(), key.begin() + facet_nodes);
-            sorted[e * static_cast<std::size_t>(per_element) + static_cast<std::size_t>(f)] = key;
-            ++start[static_cast<std::size_t>(key[0]) + 1];
-        }
-    }
-    for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
-    // (key of the other vertices, facet index) per bucket
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> order(facet_count);
-    {
-        std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t i = 0; i < facet_count; ++i) {
-            const auto& k = sorted[i];
-            const std::uint64_t rest = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k[1])) << 32) |
-                                       (facet_nodes == 3 ? static_cast<std::uint32_t>(k[2]) : 0u);
-            order[fill[static_cast<std::size_t>(k[0])]++] = {rest, static_cast<std::uint32_t>(i)};
-        }
-    }
-    for (std::size_t v = 0; v < vertex_count; ++v)
-        std::sort(order.begin() + static_cast<std::ptrdiff_t>(start[v]), order.begin() + static_cast<std::ptrdiff_t>(start[v + 1]));
+    struct Entry {
+        std::uint64_t key;  ///< the facet's other vertices (sorted)
+        std::uint32_t element;
+        std::uint8_t facet;
+        bool operator<(const Entry& o) const { return key < o.key; }
+    };
+    std::vector<Entry> bucket;
     for (std::size_t v = 0; v < vertex_count; ++v) {
-        for (std::size_t i = start[v]; i < start[v + 1];) {
+        const auto vi = static_cast<std::int32_t>(v);
+        bucket.clear();
+        for (std::int32_t e : t.vertex_elements.row(v)) {
+            const int count = element_facets(type, &t.elements[static_cast<std::size_t>(e) * t.nodes], local);
+            for (int f = 0; f < count; ++f) {
+                std::array<std::int32_t, 3> k = local[f];
+                std::sort(k.begin(), k.begin() + facet_nodes);
+                if (k[0] != vi) continue;  // listed from its smallest vertex only
+                const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k[1])) << 32) |
+                                          (facet_nodes == 3 ? static_cast<std::uint32_t>(k[2]) : 0u);
+                bucket.push_back({key, static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
+            }
+        }
+        std::sort(bucket.begin(), bucket.end());
+        for (std::size_t i = 0; i < bucket.size();) {
             std::size_t j = i + 1;
-            while (j < start[v + 1] && order[j].first == order[i].first) ++j;
-            const std::size_t run = j - i;
-            const std::uint32_t facet = order[i].second;
-            if (run == 1) {
-                element_facets(type, &t.elements[(facet / static_cast<std::uint32_t>(per_element)) * static_cast<std::size_t>(t.nodes)], local);
-                const auto& oriented = local[facet % static_cast<std::uint32_t>(per_element)];
+            while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
+            element_facets(type, &t.elements[static_cast<std::size_t>(bucket[i].element) * t.nodes], local);
+            const auto& oriented = local[bucket[i].facet];
+            if (j - i == 1) {
                 for (int k = 0; k < facet_nodes; ++k) {
                     t.boundary_facets.push_back(oriented[k]);
                     t.on_boundary[oriented[k]] = 1;
                 }
-            } else if (run > 2) {
+            } else if (j - i > 2) {
                 ++t.non_manifold_facets;
-                for (int k = 0; k < facet_nodes; ++k) t.non_manifold[sorted[facet][k]] = 1;
+                for (int k = 0; k < facet_nodes; ++k) t.non_manifold[oriented[k]] = 1;
             }
             i = j;
         }
