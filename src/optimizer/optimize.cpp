@@ -14,6 +14,7 @@
 #include "dmo/error.hpp"
 #include "dmo/quality.hpp"
 #include "mesh/mesh_utils.hpp"
+#include "mesh/spatial_order.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/vec.hpp"
 #include "optimizer/candidate_spaces.hpp"
@@ -272,12 +273,7 @@ void check_mesh(const Mesh& mesh, const MeshFrame& frame, const OptimizeOptions&
     (void)mesh;
 }
 
-}  // namespace
-
-OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
-    const auto t0 = std::chrono::steady_clock::now();
-    check_options(options);
-    validate(mesh, "mesh");
+OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std::chrono::steady_clock::time_point t0) {
     OptimizeReport report;
     Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}, {}};
     check_mesh(mesh, c.frame, options);
@@ -432,6 +428,20 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
         }
     }
     report.inverted_after = count_inverted(q);
+    return report;
+}
+
+}  // namespace
+
+OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    check_options(options);
+    validate(mesh, "mesh");
+    // Work in a cache-friendly vertex order; the caller's numbering is kept.
+    const std::vector<std::int32_t> order = spatial_order(mesh.points);
+    Mesh work = renumbered(mesh, order);
+    OptimizeReport report = optimize_in_order(work, options, t0);
+    for (std::size_t i = 0; i < order.size(); ++i) mesh.points[static_cast<std::size_t>(order[i])] = work.points[i];
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report;
 }

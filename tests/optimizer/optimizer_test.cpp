@@ -140,8 +140,11 @@ TEST(Optimizer, ActiveSetChangesNothingButWork) {
 }
 
 TEST(Optimizer, FocusWorksOnTheWorstVerticesAndKeepsTheMeanHigher) {
-    const Mesh input = test::jittered_tet_cube(6, 0.35);
-    OptimizeOptions o = quick(8);
+    // Long runs without focus trade good elements down for small gains of their
+    // vertices' minima; focused sweeps leave them alone.
+    const Mesh input = test::jittered_tet_cube(8, 0.35);
+    OptimizeOptions o;
+    o.max_iterations = 12;
     o.boundary = BoundaryMode::Fixed;
     Mesh all = input, focused = input;
     o.focus = 0;
