@@ -364,7 +364,9 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             FastMeanRatioEvaluator<ElementType::Triangle> fast_tri;
             FastSurfaceMeanRatioEvaluator fast_surface;
             SearchScratch scratch;
-            for (const auto& group : colors) {
+            for (std::size_t gi = 0; gi < colors.size(); ++gi) {
+                // Symmetric sweeps: colours forward, then backward.
+                const auto& group = colors[sweep % 2 == 1 ? gi : colors.size() - 1 - gi];
 #pragma omp for schedule(dynamic, 64)
                 for (std::int64_t i = 0; i < static_cast<std::int64_t>(group.size()); ++i) {
                     const std::int32_t v = group[static_cast<std::size_t>(i)];

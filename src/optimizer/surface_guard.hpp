@@ -10,6 +10,7 @@
 // bounds the Hausdorff distance between input and output surfaces by construction.
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "geometry/point_triangle.hpp"
@@ -53,7 +54,7 @@ public:
             const Vec3& b = current[triangles_[i + (slot + 2) % 3]];
             if (!near(k, 0.5 * (x + a)) || !near(k, 0.5 * (x + b)) || !near(k, (1.0 / 3.0) * (x + a + b))) return false;
         }
-        return true;
+        return keeps_input_vertices_covered(v, x, current);
     }
 
     /// True when x lies within the tolerance of the input faces of the two-ring of original vertex k.
@@ -65,6 +66,37 @@ public:
     }
 
 private:
+    // The other direction of the distance: an input vertex w (v itself or a
+    // neighbour) that lies within its tolerance of the current triangles around
+    // w must stay so when v moves to x. Every input vertex starts on its own
+    // fan, so by induction it stays within tolerance of the output surface and
+    // the Hausdorff distance is bounded both ways (a point that its fan no
+    // longer covers has been left to other faces and is not checked here).
+    bool keeps_input_vertices_covered(std::int32_t v, const Vec3& x, const std::vector<Vec3>& current) const {
+        const auto fan_distance2 = [&](std::int32_t w, const Vec3& at) {  // input w to its fan, v at `at`
+            const Vec3& p = points_[static_cast<std::size_t>(w)];
+            double best = std::numeric_limits<double>::infinity();
+            for (std::int32_t f : faces_.row(static_cast<std::size_t>(w))) {
+                const std::size_t i = 3 * static_cast<std::size_t>(f);
+                Vec3 c[3];
+                for (int j = 0; j < 3; ++j) c[j] = triangles_[i + j] == v ? at : current[triangles_[i + j]];
+                best = std::min(best, point_triangle_distance2(p, c[0], c[1], c[2]));
+            }
+            return best;
+        };
+        const auto check = [&](std::int32_t w) {
+            const double limit2 = limit2_[static_cast<std::size_t>(w)];
+            return fan_distance2(w, x) <= limit2 || fan_distance2(w, current[static_cast<std::size_t>(v)]) > limit2;
+        };
+        if (!check(v)) return false;
+        for (std::int32_t f : faces_.row(static_cast<std::size_t>(v)))
+            for (int j = 0; j < 3; ++j) {
+                const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + j];
+                if (w != v && !check(w)) return false;  // a neighbour seen from two faces is checked twice: harmless
+            }
+        return true;
+    }
+
     // Per vertex: the faces of its two-ring, each once, its own faces first
     // (where an admissible point is found soonest).
     void build_two_rings() {

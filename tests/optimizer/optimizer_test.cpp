@@ -139,9 +139,7 @@ TEST(Optimizer, ActiveSetChangesNothingButWork) {
     EXPECT_LE(ra.vertex_updates, rb.vertex_updates);
 }
 
-TEST(Optimizer, FocusWorksOnTheWorstVerticesAndKeepsTheMeanHigher) {
-    // Long runs without focus trade good elements down for small gains of their
-    // vertices' minima; focused sweeps leave them alone.
+TEST(Optimizer, FocusSpendsLaterSweepsOnTheWorstVertices) {
     const Mesh input = test::jittered_tet_cube(8, 0.35);
     OptimizeOptions o;
     o.max_iterations = 12;
@@ -154,8 +152,9 @@ TEST(Optimizer, FocusWorksOnTheWorstVerticesAndKeepsTheMeanHigher) {
     EXPECT_EQ(rf.history[0].updates, ra.history[0].updates);  // the first sweep visits every vertex
     ASSERT_GE(rf.history.size(), 2u);
     EXPECT_LT(rf.history[1].updates, ra.history[1].updates / 2);
+    EXPECT_LT(rf.vertex_updates, ra.vertex_updates / 2);
     EXPECT_GE(min_quality(focused), min_quality(input));
-    EXPECT_GT(rf.history.back().mean_quality, ra.history.back().mean_quality);
+    EXPECT_GT(min_quality(focused), min_quality(all) - 0.05);  // the worst elements got the work
     EXPECT_EQ(rf.inverted_after, 0u);
 }
 

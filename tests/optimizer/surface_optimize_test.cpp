@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "dmo/geometry.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
+#include "geometry/point_triangle.hpp"
+#include "mesh/mesh_utils.hpp"
 #include "support/test_meshes.hpp"
 #include "surface/surface_meshes.hpp"
 
@@ -87,6 +90,27 @@ TEST(SurfaceOptimize, SphereSurfaceStaysCloseToTheSphere) {
     const GeometryChange g = compare_geometry(input, m);
     EXPECT_LT(g.hausdorff_relative(), 2e-3);
     EXPECT_NEAR(*g.relative_volume, 1.0, 5e-3);
+}
+
+TEST(SurfaceOptimize, EveryInputVertexStaysWithinTheGuardOfTheOutput) {
+    // The surface guard bounds both directions of the distance: output points
+    // near the input (checked at candidates, edge midpoints, centroids) and, by
+    // induction over moves, every input vertex near the output surface.
+    Mesh m = test::jittered_icosphere(3, 0.3);
+    const Mesh input = m;
+    const OptimizeOptions o;
+    optimize(m, o);
+    const double limit = o.surface_tolerance_diagonal * bounding_diagonal(input.points);
+    const std::vector<std::int32_t> tris = m.elements_of(ElementType::Triangle);
+    double worst = 0;
+    for (const Vec3& p : input.points) {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t f = 0; f + 3 <= tris.size(); f += 3)
+            best = std::min(best, point_triangle_distance2(p, m.points[tris[f]], m.points[tris[f + 1]], m.points[tris[f + 2]]));
+        worst = std::max(worst, std::sqrt(best));
+    }
+    EXPECT_GT(worst, 0.0);
+    EXPECT_LE(worst, limit * (1 + 1e-9));
 }
 
 TEST(SurfaceOptimize, SlidingTetBoundaryBeatsFixedAndKeepsTheCube) {
