@@ -126,6 +126,8 @@ struct EstimatedSurfaceSpace {
     Param start() const { return p0; }
     Param extent() const { return extents; }
     Vec3 map(const Param& xi) const { return model->surface_point(k, xi[0], xi[1]); }
+    /// k's own patch, without the blend: screens the candidates (the best few are then mapped by `map`).
+    Vec3 map_screen(const Param& xi) const { return model->patch_surface_point(k, xi[0], xi[1]); }
     bool admissible(const Vec3& x) const { return guard->admissible(k, vertex, x, *current); }
 };
 

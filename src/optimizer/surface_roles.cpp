@@ -37,8 +37,12 @@ std::vector<std::int32_t> reference_seams(const Mesh& mesh) {
 
 // Angle in degrees between the (consistently oriented) normals of the two faces
 // of each edge; edges without exactly two faces get 180. Edges next to a sliver
-// face (mean ratio < 0.3: its normal says little about the surface) get -1.
-std::map<std::pair<std::int32_t, std::int32_t>, double> dihedral_angles(const SurfaceModel& model) {
+// face (mean ratio < 0.3: its normal says little about the surface) are marked.
+struct Dihedral {
+    double angle = 180.0;
+    bool sliver = false;
+};
+std::map<std::pair<std::int32_t, std::int32_t>, Dihedral> dihedral_angles(const SurfaceModel& model) {
     std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::int32_t>> faces;
     const std::vector<std::int32_t>& t = model.triangles();
     for (std::size_t f = 0; f < t.size() / 3; ++f)
@@ -46,10 +50,10 @@ std::map<std::pair<std::int32_t, std::int32_t>, double> dihedral_angles(const Su
             const std::int32_t a = t[3 * f + j], b = t[3 * f + (j + 1) % 3];
             faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<std::int32_t>(f));
         }
-    std::map<std::pair<std::int32_t, std::int32_t>, double> angle;
+    std::map<std::pair<std::int32_t, std::int32_t>, Dihedral> angle;
     for (const auto& [edge, fs] : faces) {
         if (fs.size() != 2) {
-            angle[edge] = 180.0;
+            angle[edge] = {};
             continue;
         }
         Vec3 n[2];
@@ -61,11 +65,7 @@ std::map<std::pair<std::int32_t, std::int32_t>, double> dihedral_angles(const Su
             sliver = sliver || triangle_quality(Metric::MeanRatio, p[f[0]], p[f[1]], p[f[2]], n[i]) < 0.3;
             if (model.face_reoriented(fs[i])) n[i] = -1.0 * n[i];
         }
-        if (sliver) {
-            angle[edge] = -1.0;
-            continue;
-        }
-        angle[edge] = std::acos(std::clamp(dot(n[0], n[1]), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+        angle[edge] = {std::acos(std::clamp(dot(n[0], n[1]), -1.0, 1.0)) * 180.0 / std::numbers::pi, sliver};
     }
     return angle;
 }
@@ -87,19 +87,30 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
     struct Group {
         int edges = 0, measured = 0;  ///< all edges; edges between well-shaped faces
         double angle_sum = 0;         ///< over the measured edges
+        double lo = 360, hi = -1;     ///< angle range over all edges (next to slivers too)
     };
     std::map<std::int32_t, Group> group;
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
         Group& g = group[find(edges[i])];
         ++g.edges;
         const auto it = angle.find({std::min(edges[i], edges[i + 1]), std::max(edges[i], edges[i + 1])});
-        const double a = it == angle.end() ? 180.0 : it->second;
-        if (a >= 0) ++g.measured, g.angle_sum += a;
+        const Dihedral d = it == angle.end() ? Dihedral{} : it->second;
+        if (!d.sliver) ++g.measured, g.angle_sum += d.angle;
+        g.lo = std::min(g.lo, d.angle), g.hi = std::max(g.hi, d.angle);
     }
+    // A mesh with long feature lines is a CAD-like model: its short creases
+    // lined only by slivers are then taken as real too.
+    bool feature_lines = !user_edges.empty();
+    for (const auto& [root, g] : group) feature_lines = feature_lines || g.edges >= min_edges;
     std::vector<std::int32_t> kept;
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
         const Group& g = group[find(edges[i])];
-        const bool strong = g.measured > 0 && g.angle_sum / g.measured >= strong_angle;
+        // Sharp on average between well-shaped faces; or, on a model with
+        // feature lines, lined only by slivers (CAD tessellations put them along
+        // creases, where the angle cannot be judged); or machined: several edges
+        // with the same dihedral angle, which tessellation noise does not produce.
+        const bool strong = (g.measured > 0 && g.angle_sum / g.measured >= strong_angle) ||
+                            (g.measured == 0 && feature_lines) || (g.edges >= 3 && g.hi - g.lo < 1.0);
         if (g.edges >= min_edges || strong) kept.insert(kept.end(), {edges[i], edges[i + 1]});
     }
     kept.insert(kept.end(), user_edges.begin(), user_edges.end());

@@ -11,7 +11,9 @@
 //   double exact(const Vec3& x) ;                          vertex quality at x at full precision
 // and a space may provide `bool admissible(const Vec3&) const`: a screened
 // winner that is not admissible is dropped for the next best.
+#include <algorithm>
 #include <array>
+#include <utility>
 #include <limits>
 #include <vector>
 
@@ -62,16 +64,29 @@ inline int argmax(const std::vector<double>& q, int count) {
     return best;
 }
 
-/// All n^D candidates of a level (last axis fastest), mapped by the space.
+/// Parameters of candidate `index` (last axis fastest).
+template <class Axes, class Space>
+typename Space::Param params_of(const Axes& axis, int index, int n, const Space&) {
+    typename Space::Param xi{};
+    for (int k = Space::dims - 1; k >= 0; --k, index /= n) xi[k] = axis[k][static_cast<std::size_t>(index % n)];
+    return xi;
+}
+
+/// All n^D candidates of a level (last axis fastest), mapped by the space
+/// (with `screen`, by its cheap approximate map).
 template <class Space, class Axes>
-void generate(const Space& space, const Axes& axis, int n, Vec3* out) {
+void generate(const Space& space, const Axes& axis, int n, Vec3* out, bool screen = false) {
     constexpr int D = Space::dims;
+    const auto map = [&](const typename Space::Param& xi) {
+        if constexpr (requires { space.map_screen(xi); }) return screen ? space.map_screen(xi) : space.map(xi);
+        else return space.map(xi);
+    };
     if constexpr (D == 1) {
-        for (int i = 0; i < n; ++i) out[i] = space.map({axis[0][static_cast<std::size_t>(i)]});
+        for (int i = 0; i < n; ++i) out[i] = map({axis[0][static_cast<std::size_t>(i)]});
     } else if constexpr (D == 2) {
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j)
-                *out++ = space.map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)]});
+                *out++ = map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)]});
     } else {
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j)
@@ -130,6 +145,35 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
                 for (int k = D - 1; k >= 0; --k, rest /= p.n) xi[k] = axis[k][static_cast<std::size_t>(rest % p.n)];
                 scratch.positions[static_cast<std::size_t>(best)] = space.map(xi);
                 screened = static_cast<double>(w.value);
+            }
+        } else if constexpr (requires(const Space& s, const typename Space::Param& xi) { s.map_screen(xi); }) {
+            // Spaces whose exact map is costly (the blended surface estimate)
+            // screen all candidates on a cheap approximation of it, then map the
+            // best few exactly and judge those in full precision.
+            generate(space, axis, p.n, scratch.positions.data(), true);
+            eval.batch(scratch.positions.data(), count, scratch.qualities.data(), -std::numeric_limits<double>::infinity(), false);
+            constexpr int kRefine = 8;
+            std::array<std::pair<double, int>, kRefine> top{};
+            int found = 0;
+            for (; found < kRefine; ++found) {
+                const int i = argmax(scratch.qualities, count);
+                if (scratch.qualities[static_cast<std::size_t>(i)] == -std::numeric_limits<double>::infinity()) break;
+                scratch.qualities[static_cast<std::size_t>(i)] = -std::numeric_limits<double>::infinity();
+                Vec3& x = scratch.positions[static_cast<std::size_t>(i)];
+                x = space.map(params_of(axis, i, p.n, space));
+                top[static_cast<std::size_t>(found)] = {eval.exact(x), i};
+            }
+            // Best exact value first (ties: lower index), then the first admissible one.
+            std::sort(top.begin(), top.begin() + found,
+                      [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+            for (int r = 0; r < found && top[static_cast<std::size_t>(r)].first > result.quality; ++r) {
+                const int i = top[static_cast<std::size_t>(r)].second;
+                if constexpr (constrained) {
+                    if (!space.admissible(scratch.positions[static_cast<std::size_t>(i)])) continue;
+                }
+                best = i;
+                screened = top[static_cast<std::size_t>(r)].first;
+                break;
             }
         } else {
             generate(space, axis, p.n, scratch.positions.data());

@@ -433,6 +433,14 @@ Vec3 SurfaceModel::surface_point(std::int32_t k, double u, double v) const {
     return blend(p, patch_point(patches_[static_cast<std::size_t>(p)], q), false, 1.0 / (h * h));
 }
 
+Vec3 SurfaceModel::patch_surface_point(std::int32_t k, double u, double v) const {
+    const Frame& f = frame(k);
+    Vec3 q;
+    for (int c = 0; c < 3; ++c) q[c] = f.origin[c] + (u * f.t1[c] + v * f.t2[c]);
+    const std::int32_t p = patch_for_direction(k, u, v);
+    return p < 0 ? q : patch_point(patches_[static_cast<std::size_t>(p)], q);
+}
+
 Vec3 SurfaceModel::surface_normal(std::int32_t k, double u, double v) const {
     const Frame& f = frame(k);
     if (u == 0 && v == 0) return f.normal;

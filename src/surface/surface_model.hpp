@@ -139,6 +139,9 @@ public:
     /// containing the direction (u, v) (projected fan); a vertex without faces
     /// gives the tangent plane. Accurate within about the one-ring of k.
     Vec3 surface_point(std::int32_t k, double u, double v) const;
+    /// The point of k's own patch at (u, v), without the blend: agrees with
+    /// surface_point at k and to second order around it; a cheap approximation.
+    Vec3 patch_surface_point(std::int32_t k, double u, double v) const;
     /// Unit normal there: the blend (same weights) of the normals of the patches
     /// at their points; equals frame(k).normal at (0, 0). Oriented as frame normals.
     Vec3 surface_normal(std::int32_t k, double u, double v) const;
