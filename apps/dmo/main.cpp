@@ -87,7 +87,8 @@ std::function<void(int, double, double)> progress_line(bool enabled) {
 struct OptimizeArgs {
     IoArgs io;
     std::string boundary, metric = "mean_ratio", report, surface;
-    double surface_tolerance = 0.05, surface_tolerance_diagonal = 5e-4;
+    double surface_tolerance = 0.05, surface_tolerance_diagonal = 5e-4, boundary_tolerance = 0.2,
+           boundary_tolerance_diagonal = 1e-3;
     int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 3, max_recenters = 4;
     double tolerance = 1e-4, feature_angle = 40.0, min_improvement = 0.0, focus = 0.1;
     bool quiet = false;
@@ -112,6 +113,8 @@ int run_optimize(const OptimizeArgs& a) {
     o.min_feature_edges = a.min_feature_edges;
     o.surface_tolerance = a.surface_tolerance;
     o.surface_tolerance_diagonal = a.surface_tolerance_diagonal;
+    o.boundary_tolerance = a.boundary_tolerance;
+    o.boundary_tolerance_diagonal = a.boundary_tolerance_diagonal;
     o.threads = a.threads;
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);
     if (a.boundary.empty())
@@ -274,10 +277,14 @@ int main(int argc, char** argv) {
                          "Exact surface of a surface mesh: plane:px,py,pz,nx,ny,nz | sphere:cx,cy,cz,r | "
                          "cylinder:px,py,pz,ax,ay,az,r");
     optimize->add_option("--surface-tolerance", opt.surface_tolerance,
-                         "Sliding vertices and their new faces stay within this fraction of the local edge length "
-                         "of the input surface (default 0.05)");
+                         "Surface meshes: sliding vertices, their new faces and the input vertices stay within this "
+                         "fraction of the local edge length of the input surface (default 0.05)");
     optimize->add_option("--surface-tolerance-diagonal", opt.surface_tolerance_diagonal,
                          "... and at most this fraction of the bounding-box diagonal (default 5e-4)");
+    optimize->add_option("--boundary-tolerance", opt.boundary_tolerance,
+                         "The same for the boundary surface of tet meshes with --boundary slide (default 0.2)");
+    optimize->add_option("--boundary-tolerance-diagonal", opt.boundary_tolerance_diagonal,
+                         "... and its bound as a fraction of the bounding-box diagonal (default 1e-3)");
     optimize->add_option("--min-feature-edges", opt.min_feature_edges,
                          "Detected shallow feature groups with fewer edges are noise, not features (default 40)");
     optimize->add_option("--threads", opt.threads, "Worker threads (default 0 = all cores)");

@@ -31,6 +31,8 @@ nlohmann::json to_json(const OptimizeOptions& o) {
             {"feature_angle", o.feature_angle},
             {"surface_tolerance", o.surface_tolerance},
             {"surface_tolerance_diagonal", o.surface_tolerance_diagonal},
+            {"boundary_tolerance", o.boundary_tolerance},
+            {"boundary_tolerance_diagonal", o.boundary_tolerance_diagonal},
             {"min_feature_edges", o.min_feature_edges},
             {"surface", o.surface ? o.surface->description : "estimated"},
             {"threads", o.threads},

@@ -51,11 +51,19 @@ struct OptimizeOptions {
     /// Surface meshes: the exact surface the vertices must stay on. Without it the
     /// surface is estimated from the input mesh.
     std::shared_ptr<const GivenSurface> surface;
-    /// Vertices sliding on an estimated surface stay within this fraction of the
-    /// local edge length of the input triangles (bounds the Hausdorff distance).
+    /// Surface meshes: vertices sliding on the estimated surface, their new
+    /// faces, and the input vertices they leave behind stay within this fraction
+    /// of the local edge length of the input surface (the surface guard, which
+    /// bounds the Hausdorff distance both ways) ...
     double surface_tolerance = 0.05;
-    /// ... and never farther than this fraction of the bounding-box diagonal.
+    /// ... and within this fraction of the bounding-box diagonal.
     double surface_tolerance_diagonal = 5e-4;
+    /// The same bounds for the boundary surface of tet meshes with sliding
+    /// boundaries: looser, because flat boundary tets improve only if their
+    /// vertices may leave the input triangles a little (Stellar's boundary
+    /// smoothing leaves them by more).
+    double boundary_tolerance = 0.2;
+    double boundary_tolerance_diagonal = 1e-3;
     /// Degrees: an edge whose two face normals (planar: boundary segments) differ
     /// by more is a feature edge; a feature line turning by more makes a corner.
     double feature_angle = 40.0;

@@ -44,6 +44,8 @@ void check_options(const OptimizeOptions& o) {
     if (o.max_recenters < 0) throw OptionError("max_recenters must not be negative");
     if (!(o.surface_tolerance > 0)) throw OptionError("surface tolerance must be positive");
     if (!(o.surface_tolerance_diagonal > 0)) throw OptionError("surface tolerance (diagonal) must be positive");
+    if (!(o.boundary_tolerance > 0)) throw OptionError("boundary tolerance must be positive");
+    if (!(o.boundary_tolerance_diagonal > 0)) throw OptionError("boundary tolerance (diagonal) must be positive");
 }
 
 // Orthonormal in-plane axes with e1 x e2 = n; exact for axis-aligned planes.
@@ -283,8 +285,10 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     const bool sliding_tets = c.frame.type == ElementType::Tetrahedron && options.boundary == BoundaryMode::Slide;
     if ((surface_mesh && !options.surface) || sliding_tets) {
         c.model = build_surface_model(mesh, c.topology, options);
-        c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), options.surface_tolerance,
-                                                 options.surface_tolerance_diagonal * bounding_diagonal(mesh.points));
+        const double tolerance = sliding_tets ? options.boundary_tolerance : options.surface_tolerance;
+        const double diagonal = sliding_tets ? options.boundary_tolerance_diagonal : options.surface_tolerance_diagonal;
+        c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), tolerance,
+                                                 diagonal * bounding_diagonal(mesh.points));
         if (surface_mesh) orient_like_model(c.topology, *c.model);
         assign_surface_roles(c.topology, *c.model, options.boundary == BoundaryMode::Fixed, c.roles);
         attach_feature_polylines(mesh, *c.model, c.roles);
