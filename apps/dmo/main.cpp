@@ -180,11 +180,16 @@ int run_optimize(const OptimizeArgs& a) {
         const double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux: kilobytes
         j["memory"] = {{"peak_rss_bytes", peak_bytes},
                        {"peak_bytes_per_element", q_after.empty() ? 0.0 : peak_bytes / static_cast<double>(q_after.size())}};
+        // Throughput of the sweeps alone (set-up excluded): the kernel figure.
+        double sweep_seconds = 0;
+        for (const dmo::SweepRecord& sweep : r.history) sweep_seconds += sweep.seconds;
         j["timing"] = {{"seconds", seconds},
                        {"optimizer_seconds", r.seconds},
                        {"setup_seconds", r.setup_seconds},
                        {"vertex_updates", r.vertex_updates},
-                       {"updates_per_second", seconds > 0 ? static_cast<double>(r.vertex_updates) / seconds : 0.0}};
+                       {"updates_per_second", seconds > 0 ? static_cast<double>(r.vertex_updates) / seconds : 0.0},
+                       {"sweep_seconds", sweep_seconds},
+                       {"sweep_updates_per_second", sweep_seconds > 0 ? static_cast<double>(r.vertex_updates) / sweep_seconds : 0.0}};
         const std::string text = j.dump(2) + "\n";
         dmo::write_text_atomically(a.report, text);
     }
