@@ -89,6 +89,7 @@ struct OptimizeArgs {
     std::string boundary, metric = "mean_ratio", report, surface;
     double surface_tolerance = 0.05, surface_tolerance_diagonal = 5e-4, boundary_tolerance = 0.2,
            boundary_tolerance_diagonal = 1e-3;
+    bool no_boundary_offset = false;
     int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 3, max_recenters = 4;
     double tolerance = 1e-4, feature_angle = 40.0, min_improvement = 0.0, focus = 0.1;
     bool quiet = false;
@@ -114,6 +115,7 @@ int run_optimize(const OptimizeArgs& a) {
     o.surface_tolerance = a.surface_tolerance;
     o.surface_tolerance_diagonal = a.surface_tolerance_diagonal;
     o.boundary_tolerance = a.boundary_tolerance;
+    o.boundary_offset = !a.no_boundary_offset;
     o.boundary_tolerance_diagonal = a.boundary_tolerance_diagonal;
     o.threads = a.threads;
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);
@@ -286,6 +288,9 @@ int main(int argc, char** argv) {
                          "fraction of the local edge length of the input surface (default 0.05)");
     optimize->add_option("--surface-tolerance-diagonal", opt.surface_tolerance_diagonal,
                          "... and at most this fraction of the bounding-box diagonal (default 5e-4)");
+    optimize->add_flag("--no-boundary-offset", opt.no_boundary_offset,
+                       "Tet boundaries: keep boundary vertices on the estimated surface (by default they may also "
+                       "move along its normal within the boundary tolerance)");
     optimize->add_option("--boundary-tolerance", opt.boundary_tolerance,
                          "The same for the boundary surface of tet meshes with --boundary slide (default 0.2)");
     optimize->add_option("--boundary-tolerance-diagonal", opt.boundary_tolerance_diagonal,

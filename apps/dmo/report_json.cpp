@@ -33,6 +33,7 @@ nlohmann::json to_json(const OptimizeOptions& o) {
             {"surface_tolerance_diagonal", o.surface_tolerance_diagonal},
             {"boundary_tolerance", o.boundary_tolerance},
             {"boundary_tolerance_diagonal", o.boundary_tolerance_diagonal},
+            {"boundary_offset", o.boundary_offset},
             {"min_feature_edges", o.min_feature_edges},
             {"surface", o.surface ? o.surface->description : "estimated"},
             {"threads", o.threads},

@@ -64,6 +64,11 @@ struct OptimizeOptions {
     /// smoothing leaves them by more).
     double boundary_tolerance = 0.2;
     double boundary_tolerance_diagonal = 1e-3;
+    /// Tet boundaries: after its search on the estimated surface, a boundary
+    /// vertex is also searched along the surface normal, within the boundary
+    /// tolerance (the surface guard still bounds the distance both ways).
+    /// false: boundary vertices stay on the estimated surface (flat faces stay flat).
+    bool boundary_offset = true;
     /// Degrees: an edge whose two face normals (planar: boundary segments) differ
     /// by more is a feature edge; a feature line turning by more makes a corner.
     double feature_angle = 40.0;

@@ -110,6 +110,24 @@ struct GivenSurfaceSpace {
     Vec3 map(const Param& xi) const { return surface->project(origin + xi[0] * axes[0] + xi[1] * axes[1]); }
 };
 
+/// A line through the vertex along the surface normal, within the guard: lets
+/// a tet-boundary vertex leave the estimated surface by up to the tolerance
+/// where that improves its tets (flat boundary tets need it).
+struct NormalLineSpace {
+    static constexpr int dims = 1;
+    using Param = std::array<double, 1>;
+    const SurfaceGuard* guard = nullptr;
+    const std::vector<Vec3>* current = nullptr;
+    std::int32_t vertex = 0, k = 0;
+    Vec3 origin{}, normal{};
+    double reach = 0;
+
+    Param start() const { return {0.0}; }
+    Param extent() const { return {reach}; }
+    Vec3 map(const Param& xi) const { return origin + xi[0] * normal; }
+    bool admissible(const Vec3& x) const { return guard->admissible(k, vertex, x, *current); }
+};
+
 /// The estimated surface: parameters (u, v) in the tangent frame of the
 /// vertex's nearest original vertex k, mapped by the blended patches (eq. 13).
 struct EstimatedSurfaceSpace {

@@ -166,7 +166,24 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
         eval.gather(c.topology, c.mesh.points, v, c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
         if (moves(c, r, eval)) c.nearest[v] = c.model->nearest_original(r.position, space.k);
-        return accept(c, v, r, eval);
+        double move = accept(c, v, r, eval);
+        if (c.topology.type == ElementType::Tetrahedron && c.options.boundary_offset) {
+            // Then along the normal, within the guard's band: flat boundary
+            // tets improve only if a vertex may leave the surface a little.
+            NormalLineSpace line;
+            line.guard = c.guard.get();
+            line.current = &c.mesh.points;
+            line.vertex = v;
+            line.k = c.nearest[v];
+            line.origin = c.mesh.points[v];
+            const auto uv = c.model->parameters(line.k, line.origin);
+            line.normal = c.model->surface_normal(line.k, uv[0], uv[1]);
+            line.reach = c.guard->limit(line.k) * 2.0;
+            eval.gather(c.topology, c.mesh.points, v, line.normal, normals(c));
+            const auto rn = search_vertex(line, eval, c.search, scratch);
+            move += accept(c, v, rn, eval);
+        }
+        return move;
     }
     if (role == VertexRole::Surface) {
         // Folding is measured against each element's input normal.

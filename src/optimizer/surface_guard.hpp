@@ -9,6 +9,7 @@
 // neighbours (flat triangles must not cut through the input's creases). This
 // bounds the Hausdorff distance between input and output surfaces by construction.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -56,6 +57,9 @@ public:
         }
         return keeps_input_vertices_covered(v, x, current);
     }
+
+    /// The distance bound around original vertex k.
+    double limit(std::int32_t k) const { return std::sqrt(limit2_[static_cast<std::size_t>(k)]); }
 
     /// True when x lies within the tolerance of the input faces of the two-ring of original vertex k.
     bool near(std::int32_t k, const Vec3& x) const {

@@ -70,9 +70,8 @@ std::map<std::pair<std::int32_t, std::int32_t>, Dihedral> dihedral_angles(const 
     return angle;
 }
 
-// Feature edges of connected feature groups that are significant: at least
-// `min_edges` edges, or creases sharper on average than `strong_angle` (a
-// short but real feature, e.g. the rim of a small hole); plus every user edge.
+// Feature edges of connected feature groups that are significant; plus every
+// user edge. See the rules below.
 std::vector<std::int32_t> significant_features(const SurfaceModel& model, const std::vector<std::int32_t>& user_edges,
                                                int min_edges, double strong_angle) {
     const std::vector<std::int32_t>& edges = model.feature_edges();
@@ -85,11 +84,20 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) parent[find(edges[i])] = find(edges[i + 1]);
     const auto angle = dihedral_angles(model);
     struct Group {
-        int edges = 0, measured = 0;  ///< all edges; edges between well-shaped faces
-        double angle_sum = 0;         ///< over the measured edges
-        double lo = 360, hi = -1;     ///< angle range over all edges (next to slivers too)
+        int edges = 0, measured = 0;        ///< all edges; edges between well-shaped faces
+        double angle_sum = 0;               ///< over the measured edges
+        double lo = 360, hi = -1;           ///< angle range over all edges (next to slivers too)
+        std::vector<double> steps;          ///< |angle change| at vertices joining two of its edges
+        double mean() const { return measured > 0 ? angle_sum / measured : 0.0; }
+        /// Median change of the dihedral angle from edge to edge along the line.
+        double wander() {
+            if (steps.empty()) return 180.0;
+            std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+            return steps[steps.size() / 2];
+        }
     };
     std::map<std::int32_t, Group> group;
+    std::map<std::int32_t, std::vector<double>> incident;  // per feature vertex: angles of its feature edges
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
         Group& g = group[find(edges[i])];
         ++g.edges;
@@ -97,21 +105,28 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
         const Dihedral d = it == angle.end() ? Dihedral{} : it->second;
         if (!d.sliver) ++g.measured, g.angle_sum += d.angle;
         g.lo = std::min(g.lo, d.angle), g.hi = std::max(g.hi, d.angle);
+        for (const std::int32_t end : {edges[i], edges[i + 1]}) incident[end].push_back(d.angle);
     }
-    // A mesh with long feature lines is a CAD-like model: its short creases
-    // lined only by slivers are then taken as real too.
-    bool feature_lines = !user_edges.empty();
-    for (const auto& [root, g] : group) feature_lines = feature_lines || g.edges >= min_edges;
+    for (const auto& [v, angles] : incident)
+        if (angles.size() == 2) group[find(v)].steps.push_back(std::abs(angles[0] - angles[1]));
+    // Is this a CAD-like model? It is if it has user edges or a long feature
+    // line along which the dihedral angle changes smoothly (median change under
+    // 2 degrees from edge to edge; the creases of a coarse organic model wander
+    // by 7-12 degrees) or stays sharp.
+    const auto sharp = [&](const Group& g) { return g.measured > 0 && g.mean() >= strong_angle; };
+    bool cad = !user_edges.empty();
+    for (auto& [root, g] : group) cad = cad || (g.edges >= min_edges && (g.wander() < 2.0 || sharp(g)));
+    // A group is a feature when it is sharp (on average between well-shaped
+    // faces), or machined (several edges with the same angle, which
+    // tessellation noise does not produce), or, on a CAD-like model, long or
+    // lined only by slivers (CAD tessellations put slivers along creases, where
+    // the angle cannot be judged).
+    const auto machined = [](const Group& g) { return g.edges >= 3 && g.hi - g.lo < 1.0; };
     std::vector<std::int32_t> kept;
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
         const Group& g = group[find(edges[i])];
-        // Sharp on average between well-shaped faces; or, on a model with
-        // feature lines, lined only by slivers (CAD tessellations put them along
-        // creases, where the angle cannot be judged); or machined: several edges
-        // with the same dihedral angle, which tessellation noise does not produce.
-        const bool strong = (g.measured > 0 && g.angle_sum / g.measured >= strong_angle) ||
-                            (g.measured == 0 && feature_lines) || (g.edges >= 3 && g.hi - g.lo < 1.0);
-        if (g.edges >= min_edges || strong) kept.insert(kept.end(), {edges[i], edges[i + 1]});
+        if (sharp(g) || machined(g) || (cad && (g.edges >= min_edges || g.measured == 0)))
+            kept.insert(kept.end(), {edges[i], edges[i + 1]});
     }
     kept.insert(kept.end(), user_edges.begin(), user_edges.end());
     return kept;

@@ -122,12 +122,24 @@ TEST(SurfaceOptimize, SlidingTetBoundaryBeatsFixedAndKeepsTheCube) {
         if (!is_corner(p) && on_faces(p) > 0)
             for (double& c : p)
                 if (c != 0 && c != 1) c += u(rng);
-    Mesh fixed = base, slide = base;
+    Mesh fixed = base, slide = base, offset = base;
     OptimizeOptions o;
     o.boundary = BoundaryMode::Fixed;
     optimize(fixed, o);
     o.boundary = BoundaryMode::Slide;
+    o.boundary_offset = false;  // flat faces stay exactly flat
     const OptimizeReport r = optimize(slide, o);
+    // With the normal offset, face vertices may leave their plane, by at most the tolerance.
+    o.boundary_offset = true;
+    optimize(offset, o);
+    const double limit = o.boundary_tolerance_diagonal * std::sqrt(3.0);
+    double off_plane = 0;
+    for (std::size_t v = 0; v < base.points.size(); ++v)
+        for (int i = 0; i < 3; ++i)
+            if (base.points[v][i] == 0 || base.points[v][i] == 1) off_plane = std::max(off_plane, std::abs(offset.points[v][i] - base.points[v][i]));
+    EXPECT_GT(off_plane, 0.0);
+    EXPECT_LE(off_plane, limit * (1 + 1e-9));
+    EXPECT_GT(min_of(element_qualities(offset, Metric::MeanRatio)), min_of(element_qualities(fixed, Metric::MeanRatio)));
     EXPECT_GT(min_of(element_qualities(slide, Metric::MeanRatio)), min_of(element_qualities(fixed, Metric::MeanRatio)));
     EXPECT_EQ(r.inverted_after, 0u);
     EXPECT_EQ(r.vertices.corners, 8u);
