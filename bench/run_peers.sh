@@ -26,32 +26,15 @@
 # the seconds netgen_opt prints).
 set -euo pipefail
 
-die() { echo "run_peers.sh: $*" >&2; exit 1; }
-note() { echo "run_peers.sh: $*" >&2; }
+. "$(dirname "$0")/common.sh"
 
-[ -f CMakeLists.txt ] && [ -d include/dmo ] || die "run me from the dmo repository root"
-
-SHARED=../shared
-MESHES="$SHARED/meshes"
-PEERS="$SHARED/peers"
-PY=/usr/bin/python3
 OUTDIR=out/peers
 BALL=0
 THREADS=""
-DMO_BIN="${DMO:-}"
+DMO_BIN=""
 LIST=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --ball) BALL=1 ;;
-    --threads) [ $# -ge 2 ] || die "--threads needs a value"; THREADS="$2"; shift ;;
-    --out) [ $# -ge 2 ] || die "--out needs a value"; OUTDIR="$2"; shift ;;
-    --dmo) [ $# -ge 2 ] || die "--dmo needs a value"; DMO_BIN="$2"; shift ;;
-    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
-    -*) die "unknown option $1 (see --help)" ;;
-    *) LIST+=("$1") ;;
-  esac
-  shift
-done
+extra_option() { case "$1" in --ball) BALL=1 ;; *) return 1 ;; esac; }
+parse_common_args '2,25p' "$@"
 [ ${#LIST[@]} -gt 0 ] || LIST=(cube_tet.msh sphere5k_tet.msh tire.vtk flat-tet-sphere.vtk hand_tet.mesh armadillo13k_tet.msh)
 
 [ -d "$MESHES" ] || die "$MESHES not found (the shared meshes are needed)"
@@ -59,13 +42,7 @@ done
 [ -f "$PEERS/measure.py" ] || die "$PEERS/measure.py not found (needed to measure every output)"
 [ -x /usr/bin/time ] || die "/usr/bin/time not found (apt-get install -y time)"
 
-if [ -z "$DMO_BIN" ]; then
-  for c in build/release/apps/dmo build/bench/apps/dmo build/ci/apps/dmo build/debug/apps/dmo; do
-    if [ -x "$c" ]; then DMO_BIN="$c"; break; fi
-  done
-fi
-[ -n "$DMO_BIN" ] && [ -x "$DMO_BIN" ] ||
-  die "no dmo executable: build one (cmake --preset release && cmake --build --preset release -j2) or pass --dmo PATH"
+find_dmo
 
 HAVE_NETGEN=1
 if [ ! -x "$PEERS/run_netgen.sh" ]; then

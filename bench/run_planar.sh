@@ -17,37 +17,17 @@
 # sweeps, stop reason, optimiser seconds and vertex updates per second.
 set -euo pipefail
 
-die() { echo "run_planar.sh: $*" >&2; exit 1; }
-note() { echo "run_planar.sh: $*" >&2; }
+. "$(dirname "$0")/common.sh"
 
-[ -f CMakeLists.txt ] && [ -d include/dmo ] || die "run me from the dmo repository root"
-
-PY=/usr/bin/python3
 OUTDIR=out/planar
 THREADS=""
-DMO_BIN="${DMO:-}"
+DMO_BIN=""
 LIST=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --threads) [ $# -ge 2 ] || die "--threads needs a value"; THREADS="$2"; shift ;;
-    --out) [ $# -ge 2 ] || die "--out needs a value"; OUTDIR="$2"; shift ;;
-    --dmo) [ $# -ge 2 ] || die "--dmo needs a value"; DMO_BIN="$2"; shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
-    -*) die "unknown option $1 (see --help)" ;;
-    *) LIST+=("$1") ;;
-  esac
-  shift
-done
+parse_common_args '2,18p' "$@"
 [ ${#LIST[@]} -gt 0 ] || LIST=(transition4to1.off annulus_jittered.off lquad_jittered.off)
 [ -x "$PY" ] || die "$PY not found"
 
-if [ -z "$DMO_BIN" ]; then
-  for c in build/release/apps/dmo build/bench/apps/dmo build/ci/apps/dmo build/debug/apps/dmo; do
-    if [ -x "$c" ]; then DMO_BIN="$c"; break; fi
-  done
-fi
-[ -n "$DMO_BIN" ] && [ -x "$DMO_BIN" ] ||
-  die "no dmo executable: build one (cmake --preset release && cmake --build --preset release -j2) or pass --dmo PATH"
+find_dmo
 
 mkdir -p "$OUTDIR"
 ROWS="$OUTDIR/rows.md"

@@ -44,31 +44,14 @@
 # within 1e-3, H within 2e-3, and min q at least that of every peer row that is within 2e-3.
 set -euo pipefail
 
-die() { echo "run_surface_peers.sh: $*" >&2; exit 1; }
-note() { echo "run_surface_peers.sh: $*" >&2; }
+. "$(dirname "$0")/common.sh"
 
-[ -f CMakeLists.txt ] && [ -d include/dmo ] || die "run me from the dmo repository root"
-
-SHARED=../shared
-MESHES="$SHARED/meshes"
-PEERS="$SHARED/peers"
-PY=/usr/bin/python3
 OUTDIR=out/surface_peers
 THREADS=""
-DMO_BIN="${DMO:-}"
+DMO_BIN=""
 FEATURE_ANGLE=40
 LIST=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --threads) [ $# -ge 2 ] || die "--threads needs a value"; THREADS="$2"; shift ;;
-    --out) [ $# -ge 2 ] || die "--out needs a value"; OUTDIR="$2"; shift ;;
-    --dmo) [ $# -ge 2 ] || die "--dmo needs a value"; DMO_BIN="$2"; shift ;;
-    -h|--help) sed -n '2,42p' "$0"; exit 0 ;;
-    -*) die "unknown option $1 (see --help)" ;;
-    *) LIST+=("$1") ;;
-  esac
-  shift
-done
+parse_common_args '2,42p' "$@"
 [ ${#LIST[@]} -gt 0 ] || LIST=(fandisk_aimatshape.off joint.obj input_wheel.off rocker-arm.off)
 
 [ -d "$MESHES" ] || die "$MESHES not found (the shared meshes are needed)"
@@ -79,13 +62,7 @@ done
 "$PY" -c 'import numpy, scipy' 2>/dev/null || die "$PY lacks numpy/scipy (apt-get install -y python3-numpy python3-scipy)"
 [ -x /usr/bin/time ] || die "/usr/bin/time not found (apt-get install -y time)"
 
-if [ -z "$DMO_BIN" ]; then
-  for c in build/release/apps/dmo build/bench/apps/dmo build/ci/apps/dmo build/debug/apps/dmo; do
-    if [ -x "$c" ]; then DMO_BIN="$c"; break; fi
-  done
-fi
-[ -n "$DMO_BIN" ] && [ -x "$DMO_BIN" ] ||
-  die "no dmo executable: build one (cmake --preset release && cmake --build --preset release -j2) or pass --dmo PATH"
+find_dmo
 
 HAVE_CGAL=1
 if [ ! -x "$PEERS/run_cgal.sh" ]; then
