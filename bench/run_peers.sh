@@ -2,9 +2,11 @@
 # bench/run_peers.sh: dmo against Netgen's volume smoother on the shared tet meshes.
 #
 # Usage (from the repository root):
-#   bench/run_peers.sh [--ball] [--threads N] [--out DIR] [--dmo PATH] [MESH ...]
+#   bench/run_peers.sh [--ball] [--slide] [--threads N] [--out DIR] [--dmo PATH] [MESH ...]
 #
 #   --ball       also mesh ../shared/meshes/generated/holed_ball.geo with gmsh (if gmsh exists)
+#   --slide      run dmo with its default boundary handling (sliding) instead of --boundary fixed
+#                (Netgen always keeps the boundary)
 #   --threads N  dmo --threads (default: dmo's default, all hardware threads)
 #   --out DIR    where outputs, reports and logs go (default out/peers)
 #   --dmo PATH   the dmo executable (default: $DMO, else the first of build/{release,bench,ci,debug}/apps/dmo)
@@ -15,7 +17,7 @@
 # A missing peer or mesh is skipped with a message.
 #
 # Per mesh it runs
-#   dmo optimize IN -o OUT.vtk --boundary fixed --report R.json
+#   dmo optimize IN -o OUT.vtk --boundary fixed --report R.json   (--slide: without --boundary fixed)
 #   ../shared/peers/run_netgen.sh IN OUT.node --opt m --steps 10
 # measures the input and both outputs with
 #   /usr/bin/python3 ../shared/peers/measure.py FILE --no-deviation --compact
@@ -33,8 +35,9 @@ BALL=0
 THREADS=""
 DMO_BIN=""
 LIST=()
-extra_option() { case "$1" in --ball) BALL=1 ;; *) return 1 ;; esac; }
-parse_common_args '2,25p' "$@"
+SLIDE=0
+extra_option() { case "$1" in --ball) BALL=1 ;; --slide) SLIDE=1 ;; *) return 1 ;; esac; }
+parse_common_args '2,27p' "$@"
 [ ${#LIST[@]} -gt 0 ] || LIST=(cube_tet.msh sphere5k_tet.msh tire.vtk flat-tet-sphere.vtk hand_tet.mesh armadillo13k_tet.msh)
 
 [ -d "$MESHES" ] || die "$MESHES not found (the shared meshes are needed)"
@@ -104,7 +107,8 @@ for m in "${LIST[@]}"; do
 
   # dmo
   out="$OUTDIR/${stem}_dmo.vtk"; rep="$OUTDIR/${stem}_dmo.json"; tf="$OUTDIR/${stem}_dmo.time"
-  args=(optimize "$in" -o "$out" --boundary fixed --report "$rep" -q)
+  args=(optimize "$in" -o "$out" --report "$rep" -q)
+  [ "$SLIDE" = 1 ] || args+=(--boundary fixed)
   [ -n "$THREADS" ] && args+=(--threads "$THREADS")
   if /usr/bin/time -f %e -o "$tf" "$DMO_BIN" "${args[@]}" > "$OUTDIR/${stem}_dmo.log" 2>&1; then
     secs="$(tail -n 1 "$tf")"
