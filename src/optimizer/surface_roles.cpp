@@ -157,15 +157,18 @@ std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topolo
     SurfaceModelOptions so;
     so.feature_angle = options.feature_angle;
     so.corner_angle = options.feature_angle;
-    auto model = std::make_unique<SurfaceModel>(mesh.points, triangles, so, user_edges, corners);
-    if (options.min_feature_edges <= 1) return model;
+    if (options.min_feature_edges <= 1) return std::make_unique<SurfaceModel>(mesh.points, triangles, so, user_edges, corners);
+    // First a look at the creases only, then the model with the significant ones.
+    so.features_only = true;
+    const auto creases = std::make_unique<SurfaceModel>(mesh.points, triangles, so, user_edges, corners);
+    so.features_only = false;
     // Second pass without the fragments: dihedral features are taken as found,
     // except small, shallow connected groups, which on scanned or coarse organic
     // meshes are tessellation noise; pinning them would freeze the worst
     // elements. The surface guard keeps the geometry where such a crease is
     // then smoothed over.
-    std::vector<std::int32_t> kept = significant_features(*model, user_edges, options.min_feature_edges, 2.0 * options.feature_angle);
-    if (kept.size() == model->feature_edges().size()) return model;
+    std::vector<std::int32_t> kept = significant_features(*creases, user_edges, options.min_feature_edges, 2.0 * options.feature_angle);
+    if (kept.size() == creases->feature_edges().size()) return std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, std::move(user_edges), std::move(corners));
     so.feature_angle = 180.0;  // only the kept edges (and boundary/non-manifold ones) are features
     return std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, std::move(kept), std::move(corners));
 }

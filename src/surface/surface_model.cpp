@@ -96,6 +96,7 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
         face_unit_[f] = normalized(cross(b - a, c - a));
     }
     detect_features(options, user_feature_edges);
+    if (options.features_only) return;
     build_sectors();
     classify_vertices(options, user_corners);
     build_feature_lines();

@@ -63,6 +63,9 @@ namespace dmo {
 
 struct SurfaceModelOptions {
     double feature_angle = 40.0;  ///< degrees: an edge whose two face normals differ by more is a feature edge
+    /// Stop after orienting the faces and detecting the feature edges (for a
+    /// first look at the creases: no frames, patches or search structures).
+    bool features_only = false;
     double corner_angle = 40.0;   ///< degrees: a feature line turning by more at a vertex makes the vertex a Corner
     /// The paper's rule (section 2.2): the Feature vertices of a face made only
     /// of Feature/Corner vertices become Corners. Off by default: it freezes whole
