@@ -117,11 +117,13 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
     bool cad = !user_edges.empty();
     for (auto& [root, g] : group) cad = cad || (g.edges >= min_edges && (g.wander() < 2.0 || sharp(g)));
     // A group is a feature when it is sharp (on average between well-shaped
-    // faces), or machined (several edges with the same angle, which
+    // faces), or machined (4 or more edges with the same angle, which
     // tessellation noise does not produce), or, on a CAD-like model, long or
     // lined only by slivers (CAD tessellations put slivers along creases, where
     // the angle cannot be judged).
-    const auto machined = [](const Group& g) { return g.edges >= 3 && g.hi - g.lo < 1.0; };
+    // (At least 4 edges: the three edges around a sliver at a valence-3 vertex
+    // can share an angle by chance.)
+    const auto machined = [](const Group& g) { return g.edges >= 4 && g.hi - g.lo < 1.0; };
     std::vector<std::int32_t> kept;
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
         const Group& g = group[find(edges[i])];
