@@ -253,11 +253,14 @@ std::vector<double> qualities(const Context& c) {
     return q;
 }
 
-// Recomputes the elements flagged in `dirty`.
-void update_qualities(const Context& c, std::vector<double>& q, const std::vector<std::uint8_t>& dirty) {
-#pragma omp parallel for schedule(static) num_threads(resolve_threads(c.options.threads))
-    for (std::int64_t e = 0; e < static_cast<std::int64_t>(q.size()); ++e)
-        if (dirty[static_cast<std::size_t>(e)]) q[static_cast<std::size_t>(e)] = element_q(c, static_cast<std::size_t>(e));
+// Recomputes the listed elements.
+void update_qualities(const Context& c, std::vector<double>& q, const std::vector<std::int32_t>& elements) {
+    const auto count = static_cast<std::int64_t>(elements.size());
+#pragma omp parallel for schedule(static) num_threads(count < 4096 ? 1 : resolve_threads(c.options.threads))
+    for (std::int64_t i = 0; i < count; ++i) {
+        const auto e = static_cast<std::size_t>(elements[static_cast<std::size_t>(i)]);
+        q[e] = element_q(c, e);
+    }
 }
 
 std::pair<double, double> min_mean(const std::vector<double>& q) {
@@ -360,6 +363,8 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     std::vector<double> vertex_q(mesh.points.size(), -std::numeric_limits<double>::infinity());
     double focus_below = std::numeric_limits<double>::infinity();
     std::vector<std::uint8_t> moved_flag(mesh.points.size(), 0), dirty(c.topology.element_count(), 0);
+    std::vector<std::int32_t> dirty_list;
+    const auto nodes = static_cast<std::size_t>(c.topology.nodes);
     report.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int sweep = 1; sweep <= options.max_iterations; ++sweep) {
         const auto sweep_start = std::chrono::steady_clock::now();
@@ -411,27 +416,39 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         rec.updates = updates;
         rec.moved = moved;
         rec.max_relative_move = max_move;
-        // Only the elements of vertices that moved change.
+        // Only the elements of vertices that moved change (lists, so that a
+        // focused sweep costs what it touches, not the mesh size).
+        dirty_list.clear();
         for (std::size_t v = 0; v < moved_flag.size(); ++v) {
             if (!moved_flag[v]) continue;
             moved_flag[v] = 0;
-            for (std::int32_t e : c.topology.vertex_elements.row(v)) dirty[static_cast<std::size_t>(e)] = 1;
+            for (std::int32_t e : c.topology.vertex_elements.row(v))
+                if (!dirty[static_cast<std::size_t>(e)]) dirty[static_cast<std::size_t>(e)] = 1, dirty_list.push_back(e);
         }
-        update_qualities(c, q, dirty);
+        update_qualities(c, q, dirty_list);
         std::tie(rec.min_quality, rec.mean_quality) = min_mean(q);
         const double changeable_min = movable_min(q, changeable);
         if (options.focus > 0) {
-            for (std::size_t v = 0; v < vertex_q.size(); ++v) {
-                if (sweep > 1 && !std::any_of(c.topology.vertex_elements.row(v).begin(), c.topology.vertex_elements.row(v).end(),
-                                              [&](std::int32_t e) { return dirty[static_cast<std::size_t>(e)] != 0; }))
-                    continue;
+            const auto refresh = [&](std::size_t v) {
                 double vq = std::numeric_limits<double>::infinity();
                 for (std::int32_t e : c.topology.vertex_elements.row(v)) vq = std::min(vq, q[static_cast<std::size_t>(e)]);
                 vertex_q[v] = vq;
+            };
+            if (sweep == 1) {
+                for (std::size_t v = 0; v < vertex_q.size(); ++v) refresh(v);
+            } else {
+                for (std::int32_t e : dirty_list)
+                    for (int j = 0; j < c.topology.nodes; ++j) {
+                        const auto v = static_cast<std::size_t>(c.topology.elements[static_cast<std::size_t>(e) * nodes + static_cast<std::size_t>(j)]);
+                        if (!moved_flag[v]) moved_flag[v] = 1, refresh(v);  // moved_flag doubles as "refreshed"
+                    }
+                for (std::int32_t e : dirty_list)
+                    for (int j = 0; j < c.topology.nodes; ++j)
+                        moved_flag[static_cast<std::size_t>(c.topology.elements[static_cast<std::size_t>(e) * nodes + static_cast<std::size_t>(j)])] = 0;
             }
             focus_below = changeable_min + options.focus;
         }
-        std::fill(dirty.begin(), dirty.end(), 0);
+        for (std::int32_t e : dirty_list) dirty[static_cast<std::size_t>(e)] = 0;
         rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sweep_start).count();
         report.vertex_updates += rec.updates;
         report.iterations = sweep;
