@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <omp.h>
 #include <cstdint>
 #include <utility>
 
@@ -20,25 +21,46 @@ Csr invert(const std::vector<std::int32_t>& elements, int nodes, std::size_t ver
     return csr;
 }
 
+// Runs work(begin, end, chunk) over contiguous vertex ranges in parallel;
+// callers concatenate the per-chunk results in chunk order, which gives the
+// same output as one serial pass for any thread count.
+template <class Work>
+int for_vertex_chunks(std::size_t vertex_count, Work&& work) {
+    const int chunks = vertex_count < 8192 ? 1 : std::max(1, omp_get_max_threads());
+#pragma omp parallel for schedule(static, 1) num_threads(chunks)
+    for (int c = 0; c < chunks; ++c)
+        work(vertex_count * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunks),
+             vertex_count * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(chunks), c);
+    return chunks;
+}
+
 Csr neighbors(const Topology& t, std::size_t vertex_count) {
+    const int max_chunks = std::max(1, omp_get_max_threads());
+    std::vector<std::vector<std::int32_t>> items(static_cast<std::size_t>(max_chunks));
+    std::vector<std::int32_t> count(vertex_count, 0);
+    const int chunks = for_vertex_chunks(vertex_count, [&](std::size_t begin, std::size_t end, int chunk) {
+        std::vector<std::int32_t>& out = items[static_cast<std::size_t>(chunk)];
+        std::vector<std::int32_t> seen(vertex_count, -1);  // seen[w] == v: w already listed for v
+        for (std::size_t v = begin; v < end; ++v) {
+            const auto vi = static_cast<std::int32_t>(v);
+            const std::size_t first = out.size();
+            for (std::int32_t e : t.vertex_elements.row(v))
+                for (int j = 0; j < t.nodes; ++j) {
+                    const std::int32_t w = t.elements[static_cast<std::size_t>(e) * t.nodes + j];
+                    if (w != vi && seen[w] != vi) {
+                        seen[w] = vi;
+                        out.push_back(w);
+                    }
+                }
+            std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+            count[v] = static_cast<std::int32_t>(out.size() - first);
+        }
+    });
     Csr csr;
     csr.offsets.assign(vertex_count + 1, 0);
-    csr.items.reserve(t.elements.size() * 2);
-    std::vector<std::int32_t> seen(vertex_count, -1);  // seen[w] == v: w already listed for v
-    for (std::size_t v = 0; v < vertex_count; ++v) {
-        const auto vi = static_cast<std::int32_t>(v);
-        const std::size_t begin = csr.items.size();
-        for (std::int32_t e : t.vertex_elements.row(v))
-            for (int j = 0; j < t.nodes; ++j) {
-                const std::int32_t w = t.elements[static_cast<std::size_t>(e) * t.nodes + j];
-                if (w != vi && seen[w] != vi) {
-                    seen[w] = vi;
-                    csr.items.push_back(w);
-                }
-            }
-        std::sort(csr.items.begin() + static_cast<std::ptrdiff_t>(begin), csr.items.end());
-        csr.offsets[v + 1] = static_cast<std::int32_t>(csr.items.size());
-    }
+    for (std::size_t v = 0; v < vertex_count; ++v) csr.offsets[v + 1] = csr.offsets[v] + count[v];
+    csr.items.reserve(static_cast<std::size_t>(csr.offsets[vertex_count]));
+    for (int c = 0; c < chunks; ++c) csr.items.insert(csr.items.end(), items[static_cast<std::size_t>(c)].begin(), items[static_cast<std::size_t>(c)].end());
     return csr;
 }
 
@@ -82,45 +104,58 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     // of its other vertices: no mesh-sized temporaries, and the same order as
     // one global sort of the sorted vertex triples.
     const int facet_nodes = type == ElementType::Tetrahedron ? 3 : 2;
-    std::array<std::array<std::int32_t, 3>, 4> local{};
     struct Entry {
         std::uint64_t key;  ///< the facet's other vertices (sorted)
         std::uint32_t element;
         std::uint8_t facet;
         bool operator<(const Entry& o) const { return key < o.key; }
     };
-    std::vector<Entry> bucket;
-    for (std::size_t v = 0; v < vertex_count; ++v) {
-        const auto vi = static_cast<std::int32_t>(v);
-        bucket.clear();
-        for (std::int32_t e : t.vertex_elements.row(v)) {
-            const int count = element_facets(type, &t.elements[static_cast<std::size_t>(e) * t.nodes], local);
-            for (int f = 0; f < count; ++f) {
-                std::array<std::int32_t, 3> k = local[f];
-                std::sort(k.begin(), k.begin() + facet_nodes);
-                if (k[0] != vi) continue;  // listed from its smallest vertex only
-                const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k[1])) << 32) |
-                                          (facet_nodes == 3 ? static_cast<std::uint32_t>(k[2]) : 0u);
-                bucket.push_back({key, static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
-            }
-        }
-        std::sort(bucket.begin(), bucket.end());
-        for (std::size_t i = 0; i < bucket.size();) {
-            std::size_t j = i + 1;
-            while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
-            element_facets(type, &t.elements[static_cast<std::size_t>(bucket[i].element) * t.nodes], local);
-            const auto& oriented = local[bucket[i].facet];
-            if (j - i == 1) {
-                for (int k = 0; k < facet_nodes; ++k) {
-                    t.boundary_facets.push_back(oriented[k]);
-                    t.on_boundary[oriented[k]] = 1;
+    struct Found {
+        std::vector<std::int32_t> boundary;      ///< oriented boundary facets
+        std::vector<std::int32_t> non_manifold;  ///< vertices of facets shared by more than two elements
+        std::size_t non_manifold_facets = 0;
+    };
+    std::vector<Found> found(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
+    const int chunks = for_vertex_chunks(vertex_count, [&](std::size_t begin, std::size_t end, int chunk) {
+        Found& out = found[static_cast<std::size_t>(chunk)];
+        std::array<std::array<std::int32_t, 3>, 4> local{};
+        std::vector<Entry> bucket;
+        for (std::size_t v = begin; v < end; ++v) {
+            const auto vi = static_cast<std::int32_t>(v);
+            bucket.clear();
+            for (std::int32_t e : t.vertex_elements.row(v)) {
+                const int count = element_facets(type, &t.elements[static_cast<std::size_t>(e) * t.nodes], local);
+                for (int f = 0; f < count; ++f) {
+                    std::array<std::int32_t, 3> k = local[f];
+                    std::sort(k.begin(), k.begin() + facet_nodes);
+                    if (k[0] != vi) continue;  // listed from its smallest vertex only
+                    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k[1])) << 32) |
+                                              (facet_nodes == 3 ? static_cast<std::uint32_t>(k[2]) : 0u);
+                    bucket.push_back({key, static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
                 }
-            } else if (j - i > 2) {
-                ++t.non_manifold_facets;
-                for (int k = 0; k < facet_nodes; ++k) t.non_manifold[oriented[k]] = 1;
             }
-            i = j;
+            std::sort(bucket.begin(), bucket.end());
+            for (std::size_t i = 0; i < bucket.size();) {
+                std::size_t j = i + 1;
+                while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
+                element_facets(type, &t.elements[static_cast<std::size_t>(bucket[i].element) * t.nodes], local);
+                const auto& oriented = local[bucket[i].facet];
+                if (j - i == 1) {
+                    out.boundary.insert(out.boundary.end(), oriented.begin(), oriented.begin() + facet_nodes);
+                } else if (j - i > 2) {
+                    ++out.non_manifold_facets;
+                    out.non_manifold.insert(out.non_manifold.end(), oriented.begin(), oriented.begin() + facet_nodes);
+                }
+                i = j;
+            }
         }
+    });
+    for (int c = 0; c < chunks; ++c) {
+        const Found& f = found[static_cast<std::size_t>(c)];
+        t.boundary_facets.insert(t.boundary_facets.end(), f.boundary.begin(), f.boundary.end());
+        for (std::int32_t v : f.boundary) t.on_boundary[v] = 1;
+        for (std::int32_t v : f.non_manifold) t.non_manifold[v] = 1;
+        t.non_manifold_facets += f.non_manifold_facets;
     }
     return t;
 }
