@@ -382,7 +382,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         // One parallel region per sweep; the implicit barrier after each colour
         // keeps colours apart (vertices of one colour never read each other).
         // Small sweeps run on one thread: the result is the same, the barriers cost more than the work.
-        const int sweep_threads = due_at_start < 1024 ? 1 : threads;
+        const int sweep_threads = due_at_start < 128 ? 1 : threads;
 #pragma omp parallel num_threads(sweep_threads) reduction(+ : updates, moved) reduction(max : max_move)
         {
             GeneralEvaluator eval = prototype;
