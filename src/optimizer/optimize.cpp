@@ -37,7 +37,7 @@ void check_options(const OptimizeOptions& o) {
     if (!(o.initial_scale > 0) || !std::isfinite(o.initial_scale)) throw OptionError("initial scale must be positive");
     if (o.max_iterations < 0) throw OptionError("iterations must not be negative");
     if (!(o.tolerance >= 0)) throw OptionError("tolerance must not be negative");
-    if (!(o.min_improvement >= 0)) throw OptionError("min_improvement must not be negative");
+    if (!(o.min_improvement >= 0)) throw OptionError("min improvement must not be negative (got " + std::to_string(o.min_improvement) + ")");
     if (std::isnan(o.focus)) throw OptionError("focus must be a number");
     if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) throw OptionError("feature angle must be within [0, 180] degrees");
     if (o.threads < 0) throw OptionError("threads must not be negative");
