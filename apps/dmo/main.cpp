@@ -129,14 +129,14 @@ int run_optimize(const OptimizeArgs& a) {
     o.progress = progress_line(!a.quiet);
 
     const std::vector<double> q_before = dmo::element_qualities(mesh, frame, o.metric);
-    const dmo::Mesh input = mesh;
+    const std::vector<dmo::Vec3> input_points = mesh.points;  // for the geometry report (not a whole copy)
     const dmo::OptimizeReport r = dmo::optimize(mesh, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (o.progress) std::fprintf(stderr, "\n");
     const std::vector<double> q_after = dmo::element_qualities(mesh, frame, o.metric);
     const dmo::QualityStats before = dmo::summarize(q_before, a.histogram), after = dmo::summarize(q_after, a.histogram);
 
-    const dmo::GeometryChange geometry = dmo::compare_geometry(input, mesh);
+    const dmo::GeometryChange geometry = dmo::compare_geometry(input_points, mesh);
     dmo::WriteOptions w = wopt;
     w.cell_quality = q_after;
     w.cell_quality_name = dmo::metric_name(o.metric);

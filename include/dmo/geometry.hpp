@@ -3,6 +3,7 @@
 // between the input and output surfaces (the boundary faces of a tet mesh, or
 // the surface mesh itself) and the volume change.
 #include <optional>
+#include <vector>
 
 #include "dmo/mesh.hpp"
 
@@ -20,5 +21,9 @@ struct GeometryChange {
 
 /// Compares `after` (same connectivity, moved vertices) with `before`.
 GeometryChange compare_geometry(const Mesh& before, const Mesh& after);
+
+/// The same with only the input positions kept (the connectivity is `after`'s),
+/// so that a caller need not hold a copy of the whole input mesh.
+GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after);
 
 }  // namespace dmo

@@ -41,28 +41,34 @@ double signed_area(const std::vector<Vec3>& p, const std::vector<std::int32_t>& 
 }  // namespace
 
 GeometryChange compare_geometry(const Mesh& before, const Mesh& after) {
+    return compare_geometry(before.points, after);
+}
+
+GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after) {
     GeometryChange g;
-    const MeshFrame frame = detect_frame(before);
-    const Topology t = build_topology(frame.type, oriented_elements(before, frame), before.points.size());
-    g.diagonal = bounding_diagonal(before.points);
-    for (std::size_t v = 0; v < before.points.size() && v < after.points.size(); ++v)
-        g.max_vertex_move = std::max(g.max_vertex_move, norm(after.points[v] - before.points[v]));
-    const std::vector<std::int32_t> tris = surface_triangles(before, frame, t);
+    // Element kind and orientation from the output: the connectivity is the
+    // same, and the optimiser never inverts an element.
+    const MeshFrame frame = detect_frame(after);
+    const Topology t = build_topology(frame.type, oriented_elements(after, frame), after.points.size());
+    g.diagonal = bounding_diagonal(before_points);
+    for (std::size_t v = 0; v < before_points.size() && v < after.points.size(); ++v)
+        g.max_vertex_move = std::max(g.max_vertex_move, norm(after.points[v] - before_points[v]));
+    const std::vector<std::int32_t> tris = surface_triangles(after, frame, t);
     if (frame.planar) {
         // Planar meshes: the boundary polyline is what can move; compare areas.
-        const double a0 = signed_area(before.points, tris, frame.normal), a1 = signed_area(after.points, tris, frame.normal);
+        const double a0 = signed_area(before_points, tris, frame.normal), a1 = signed_area(after.points, tris, frame.normal);
         if (a0 != 0) g.relative_volume = a1 / a0;
     }
     if (!tris.empty()) {
-        const SurfaceDeviation d = two_sided_distance(before.points, tris, after.points, tris);
+        const SurfaceDeviation d = two_sided_distance(before_points, tris, after.points, tris);
         g.hausdorff = d.max_distance;
         g.mean_distance = d.mean_distance;
     }
     if (frame.type == ElementType::Tetrahedron) {
-        const double v0 = tet_volume(before.points, t.elements);
+        const double v0 = tet_volume(before_points, t.elements);
         if (v0 != 0) g.relative_volume = tet_volume(after.points, t.elements) / v0;
     } else if (!frame.planar && t.boundary_facets.empty() && t.non_manifold_facets == 0) {
-        const double v0 = enclosed_volume(before.points, tris);
+        const double v0 = enclosed_volume(before_points, tris);
         if (std::abs(v0) > 0) g.relative_volume = enclosed_volume(after.points, tris) / v0;
     }
     return g;
