@@ -24,15 +24,20 @@
 namespace dmo {
 
 template <ElementType Type>
-class FastMeanRatioEvaluator {
+class FastMeanRatioEvaluator : public ScreenedEvaluator<FastMeanRatioEvaluator<Type>> {
     static_assert(Type == ElementType::Tetrahedron || Type == ElementType::Triangle);
-    static constexpr float kQuadratic = Type == ElementType::Tetrahedron ? 3.0f : 2.0f;
+    using Base = ScreenedEvaluator<FastMeanRatioEvaluator<Type>>;
+    using Base::batch_;
+    using Base::inv_scale_;
+    using Base::origin_;
 
     struct Element {  // double-precision form, used to verify the screened winner
         double alpha, nx, ny, nz, sx, sy, sz, k;
     };
 
 public:
+    static constexpr float kQuadratic = Type == ElementType::Tetrahedron ? 3.0f : 2.0f;  ///< sum l^2 = kQuadratic |y|^2 + ...
+
     /// `element_normals` is accepted for interface compatibility; the fast path
     /// serves tets and planar triangles, where one reference normal suffices.
     void gather(const Topology& topology, const std::vector<Vec3>& points, std::int32_t v, const Vec3& normal,
@@ -69,9 +74,10 @@ public:
         return q;
     }
 
-    /// Comparable quality at x, in double: verifies a screened candidate.
     /// The metric value of a comparable score.
     double to_quality(double s) const { return to_mean_ratio(s); }
+
+    /// Comparable quality at x, in double: verifies a screened candidate.
     double exact(const Vec3& x) const {
         const Vec3 y = x - origin_;
         const double y2 = static_cast<double>(kQuadratic) * norm2(y);
@@ -82,25 +88,6 @@ public:
             q = std::min(q, score(measure, sum_l2));
         }
         return q;
-    }
-
-    /// Screening scores of all candidates in single precision, in coordinates
-    /// relative to the vertex and scaled to the one-ring size (scale-free).
-    /// A candidate below `floor` (or, with `only_best`, below the best candidate
-    /// before it) may be reported with any value below that bound.
-    void batch(const Vec3* xs, int count, double* out, double floor = -std::numeric_limits<double>::infinity(),
-               bool only_best = false) {
-        batch_.load(xs, static_cast<std::size_t>(count), origin_, inv_scale_, kQuadratic);
-        screen_candidates<kBlock>(*this, static_cast<std::size_t>(count), floor, only_best, out);
-    }
-
-    /// The best candidate of the grid `origin + offsets` (see GridOffsets) at or
-    /// above `floor`, screened in single precision.
-    template <int D>
-    ScreenedWinner grid_best(const Vec3& origin, const GridOffsets<D>& offsets, int n, double floor) {
-        batch_.template load_grid<D>(origin - origin_, offsets, n,
-                                     inv_scale_, kQuadratic);
-        return screen_candidates<kBlock>(*this, batch_.x.size(), floor, true);
     }
 
     /// Running minima over the elements of candidates i0..i0+B-1 (worst
@@ -172,13 +159,9 @@ private:
         }
     }
 
-    Vec3 origin_{};
-    double inv_scale_ = 1.0;
     std::vector<Element> elements_;
     std::vector<float> f_;
     std::vector<std::pair<double, std::uint32_t>> order_;
-    ScreeningBatch batch_;
-    static constexpr std::size_t kBlock = 16;  ///< candidates per register block (two AVX vectors)
 };
 
 template <>

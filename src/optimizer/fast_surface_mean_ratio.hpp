@@ -19,7 +19,7 @@
 
 namespace dmo {
 
-class FastSurfaceMeanRatioEvaluator {
+class FastSurfaceMeanRatioEvaluator : public ScreenedEvaluator<FastSurfaceMeanRatioEvaluator> {
     struct Element {  // double precision, relative to the vertex
         Vec3 c0, d, n;  ///< a x b, b - a, input normal
         Vec3 s;         ///< a + b
@@ -27,6 +27,8 @@ class FastSurfaceMeanRatioEvaluator {
     };
 
 public:
+    static constexpr float kQuadratic = 2.0f;  ///< sum l^2 = 2 |y|^2 + ...
+
     void gather(const Topology& topology, const std::vector<Vec3>& points, std::int32_t v, const Vec3& normal,
                 const std::vector<Vec3>* element_normals = nullptr) {
         origin_ = points[v];
@@ -53,21 +55,8 @@ public:
         return q;
     }
 
-    /// As FastMeanRatioEvaluator::batch: candidates below `floor` (or, with
-    /// `only_best`, below an earlier candidate) may report any value below it.
-    void batch(const Vec3* xs, int count, double* out, double floor = -std::numeric_limits<double>::infinity(),
-               bool only_best = false) {
-        batch_.load(xs, static_cast<std::size_t>(count), origin_, inv_scale_, 2.0f);
-        screen_candidates<kBlock>(*this, static_cast<std::size_t>(count), floor, only_best, out);
-    }
-
-    /// As FastMeanRatioEvaluator::grid_best (flat candidate grids).
-    template <int D>
-    ScreenedWinner grid_best(const Vec3& origin, const GridOffsets<D>& offsets, int n, double floor) {
-        batch_.template load_grid<D>(origin - origin_, offsets, n, inv_scale_, 2.0f);
-        return screen_candidates<kBlock>(*this, batch_.x.size(), floor, true);
-    }
-
+    /// Running minima over the elements of candidates i0..i0+B-1 (worst
+    /// elements first), stopping once all are below `floor`.
     template <std::size_t B>
     void minima(std::size_t i0, float floor, float* __restrict best) const {
         const float* __restrict yx = batch_.x.data() + i0;
@@ -126,13 +115,9 @@ private:
         }
     }
 
-    Vec3 origin_{};
-    double inv_scale_ = 1.0;
     std::vector<Element> elements_;
     std::vector<float> f_;
     std::vector<std::pair<double, std::uint32_t>> order_;
-    static constexpr std::size_t kBlock = 16;
-    ScreeningBatch batch_;
 };
 
 }  // namespace dmo

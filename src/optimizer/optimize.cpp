@@ -140,8 +140,6 @@ CurveSpace curve_space(Context& c, std::int32_t v) {
     return space;
 }
 
-// Moves v to an improving search result; returns the move relative to the
-// local edge length (0 when the vertex stays).
 // Whether a search result is worth the move (options.min_improvement).
 template <int D, class Evaluator>
 bool moves(const Context& c, const SearchResult<D>& r, const Evaluator& eval) {
@@ -149,6 +147,8 @@ bool moves(const Context& c, const SearchResult<D>& r, const Evaluator& eval) {
                           eval.to_quality(r.quality) - eval.to_quality(r.start_quality) > c.options.min_improvement);
 }
 
+// Moves v to an improving search result; returns the move relative to the
+// local edge length (0 when the vertex stays).
 template <int D, class Evaluator>
 double accept(Context& c, std::int32_t v, const SearchResult<D>& r, const Evaluator& eval) {
     if (!moves(c, r, eval)) return 0.0;
@@ -178,7 +178,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
             line.origin = c.mesh.points[v];
             const auto uv = c.model->parameters(line.k, line.origin);
             line.normal = c.model->surface_normal(line.k, uv[0], uv[1]);
-            line.reach = c.guard->limit(line.k) * 2.0;
+            line.reach = c.guard->limit(line.k) * 2.0;  // with the default initial scale 0.5, the first grid spans the guard's band
             eval.gather(c.topology, c.mesh.points, v, line.normal, normals(c));
             const auto rn = search_vertex(line, eval, c.search, scratch);
             move += accept(c, v, rn, eval);
@@ -364,6 +364,8 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     double focus_below = std::numeric_limits<double>::infinity();
     std::vector<std::uint8_t> moved_flag(mesh.points.size(), 0), dirty(c.topology.element_count(), 0);
     std::vector<std::int32_t> dirty_list;
+    std::vector<std::uint8_t> touched_flag(mesh.points.size(), 0);
+    std::vector<std::size_t> touched;
     const auto nodes = static_cast<std::size_t>(c.topology.nodes);
     report.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int sweep = 1; sweep <= options.max_iterations; ++sweep) {
@@ -437,14 +439,14 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             if (sweep == 1) {
                 for (std::size_t v = 0; v < vertex_q.size(); ++v) refresh(v);
             } else {
+                // The vertices of the changed elements, each once.
+                touched.clear();
                 for (std::int32_t e : dirty_list)
-                    for (int j = 0; j < c.topology.nodes; ++j) {
-                        const auto v = static_cast<std::size_t>(c.topology.elements[static_cast<std::size_t>(e) * nodes + static_cast<std::size_t>(j)]);
-                        if (!moved_flag[v]) moved_flag[v] = 1, refresh(v);  // moved_flag doubles as "refreshed"
+                    for (std::size_t j = 0; j < nodes; ++j) {
+                        const auto v = static_cast<std::size_t>(c.topology.elements[static_cast<std::size_t>(e) * nodes + j]);
+                        if (!touched_flag[v]) touched_flag[v] = 1, touched.push_back(v);
                     }
-                for (std::int32_t e : dirty_list)
-                    for (int j = 0; j < c.topology.nodes; ++j)
-                        moved_flag[static_cast<std::size_t>(c.topology.elements[static_cast<std::size_t>(e) * nodes + static_cast<std::size_t>(j)])] = 0;
+                for (std::size_t v : touched) refresh(v), touched_flag[v] = 0;
             }
             focus_below = changeable_min + options.focus;
         }

@@ -147,6 +147,41 @@ ScreenedWinner screen_candidates(const Evaluator& eval, std::size_t count, doubl
     return w;
 }
 
+/// The screening entry points shared by the fast evaluators. `Derived`
+/// provides `static constexpr float kQuadratic` (the |y|^2 coefficient of
+/// sum l^2) and `template <std::size_t B> void minima(i0, floor, best) const`
+/// over `batch_`, and sets `origin_` and `inv_scale_` when it gathers a vertex.
+template <class Derived>
+class ScreenedEvaluator {
+public:
+    /// Screening scores of all candidates in single precision, in coordinates
+    /// relative to the vertex and scaled to the one-ring size (scale-free).
+    /// A candidate below `floor` (or, with `only_best`, below the best candidate
+    /// before it) may be reported with any value below that bound.
+    void batch(const Vec3* xs, int count, double* out, double floor = -std::numeric_limits<double>::infinity(),
+               bool only_best = false) {
+        batch_.load(xs, static_cast<std::size_t>(count), origin_, inv_scale_, Derived::kQuadratic);
+        screen_candidates<kBlock>(self(), static_cast<std::size_t>(count), floor, only_best, out);
+    }
+
+    /// The best candidate of the grid `origin + offsets` (see GridOffsets) at or
+    /// above `floor`, screened in single precision.
+    template <int D>
+    ScreenedWinner grid_best(const Vec3& origin, const GridOffsets<D>& offsets, int n, double floor) {
+        batch_.template load_grid<D>(origin - origin_, offsets, n, inv_scale_, Derived::kQuadratic);
+        return screen_candidates<kBlock>(self(), batch_.x.size(), floor, true);
+    }
+
+protected:
+    static constexpr std::size_t kBlock = 16;  ///< candidates per register block (one AVX-512 / two AVX vectors)
+    Vec3 origin_{};
+    double inv_scale_ = 1.0;
+    ScreeningBatch batch_;
+
+private:
+    const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
+
 /// Element indices ordered worst first (by `score` at the current position),
 /// so that candidates which lose are pruned after few elements. Insertion sort
 /// of (score, index): a one-ring has a few dozen elements.

@@ -91,8 +91,8 @@ void generate(const Space& space, const Axes& axis, int n, Vec3* out, bool scree
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j)
                 for (int l = 0; l < n; ++l)
-                    *out++ = space.map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)],
-                                        axis[2][static_cast<std::size_t>(l)]});
+                    *out++ = map({axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)],
+                                  axis[2][static_cast<std::size_t>(l)]});
     }
 }
 
@@ -140,10 +140,7 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
             const ScreenedWinner w = eval.template grid_best<D>(space.origin, offsets, p.n, result.quality);
             best = w.index;
             if (best >= 0) {
-                typename Space::Param xi{};
-                int rest = best;
-                for (int k = D - 1; k >= 0; --k, rest /= p.n) xi[k] = axis[k][static_cast<std::size_t>(rest % p.n)];
-                scratch.positions[static_cast<std::size_t>(best)] = space.map(xi);
+                scratch.positions[static_cast<std::size_t>(best)] = space.map(params_of(axis, best, p.n, space));
                 screened = static_cast<double>(w.value);
             }
         } else if constexpr (requires(const Space& s, const typename Space::Param& xi) { s.map_screen(xi); }) {
