@@ -31,6 +31,18 @@ int on_faces(const Vec3& p) {  // how many cube faces the point lies on (exactly
     return n;
 }
 
+// Vertex v of the unit cube moved from p to q: a corner stays bit-identical,
+// and q stays (to rounding) on every cube face p was on.
+void expect_kept_on_cube(const Vec3& p, const Vec3& q, std::size_t v) {
+    if (is_corner(p)) {
+        EXPECT_EQ(q, p) << "corner " << v;
+    }
+    for (int i = 0; i < 3; ++i)
+        if (p[i] == 0 || p[i] == 1) {
+            EXPECT_NEAR(q[i], p[i], 1e-12) << "vertex " << v;
+        }
+}
+
 // A unit-cube surface mesh with vertices jittered within their faces/edges.
 Mesh jittered_cube_surface(int n) {
     const auto s = test::cube_surface(n);
@@ -59,14 +71,7 @@ TEST(SurfaceOptimize, CubeSurfaceKeepsCornersEdgesAndFaces) {
     std::size_t moved = 0;
     for (std::size_t v = 0; v < m.points.size(); ++v) {
         const Vec3 &p = input.points[v], &q = m.points[v];
-        if (is_corner(p)) {
-            EXPECT_EQ(q, p);
-        }
-        // Each vertex stays on the faces it was on (to rounding): edges on both planes.
-        for (int i = 0; i < 3; ++i)
-            if (p[i] == 0 || p[i] == 1) {
-                EXPECT_NEAR(q[i], p[i], 1e-12) << "vertex " << v;
-            }
+        expect_kept_on_cube(p, q, v);  // edge vertices stay on both planes
         EXPECT_GE(on_faces(p), 1);
         moved += norm(q - p) > 1e-9;
     }
@@ -143,16 +148,7 @@ TEST(SurfaceOptimize, SlidingTetBoundaryBeatsFixedAndKeepsTheCube) {
     EXPECT_GT(min_of(element_qualities(slide, Metric::MeanRatio)), min_of(element_qualities(fixed, Metric::MeanRatio)));
     EXPECT_EQ(r.inverted_after, 0u);
     EXPECT_EQ(r.vertices.corners, 8u);
-    for (std::size_t v = 0; v < base.points.size(); ++v) {
-        const Vec3 &p = base.points[v], &q = slide.points[v];
-        if (is_corner(p)) {
-            EXPECT_EQ(q, p);
-        }
-        for (int i = 0; i < 3; ++i)
-            if (p[i] == 0 || p[i] == 1) {
-                EXPECT_NEAR(q[i], p[i], 1e-12);
-            }
-    }
+    for (std::size_t v = 0; v < base.points.size(); ++v) expect_kept_on_cube(base.points[v], slide.points[v], v);
     const GeometryChange g = compare_geometry(base, slide);
     EXPECT_NEAR(*g.relative_volume, 1.0, 1e-9);
 }
