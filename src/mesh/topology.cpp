@@ -160,4 +160,16 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     return t;
 }
 
+std::vector<std::int32_t> surface_triangles(const Topology& topology) {
+    if (topology.type == ElementType::Tetrahedron) return topology.boundary_facets;
+    if (topology.type != ElementType::Quad) return topology.elements;
+    std::vector<std::int32_t> triangles;
+    triangles.reserve(6 * topology.element_count());
+    for (std::size_t e = 0; e < topology.element_count(); ++e) {
+        const std::int32_t* q = &topology.elements[4 * e];
+        triangles.insert(triangles.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+    }
+    return triangles;
+}
+
 }  // namespace dmo

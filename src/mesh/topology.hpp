@@ -38,4 +38,8 @@ struct Topology {
 /// `vertex_count` vertices.
 Topology build_topology(ElementType type, std::vector<std::int32_t> elements, std::size_t vertex_count);
 
+/// The surface as triangles: the boundary facets of tets, the triangles of a
+/// triangle mesh, each quad as the triangles (0 1 2) and (0 2 3).
+std::vector<std::int32_t> surface_triangles(const Topology& topology);
+
 }  // namespace dmo

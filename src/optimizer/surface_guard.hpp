@@ -6,8 +6,10 @@
 // times the local edge length of the input triangles around its nearest
 // original vertex (its two-ring of faces), and so must the midpoints of the
 // edges and the centroids of the surface triangles it would form with its
-// neighbours (flat triangles must not cut through the input's creases). This
-// bounds the Hausdorff distance between input and output surfaces by construction.
+// neighbours (flat triangles must not cut through the input's creases); and
+// the input vertices its triangles covered must stay within the tolerance of
+// them (the other direction of the distance). This bounds the Hausdorff
+// distance between input and output surfaces both ways by construction.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

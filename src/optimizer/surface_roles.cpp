@@ -138,17 +138,7 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
 
 std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topology& topology,
                                                   const OptimizeOptions& options) {
-    std::vector<std::int32_t> triangles;
-    if (topology.type == ElementType::Tetrahedron) {
-        triangles = topology.boundary_facets;
-    } else if (topology.type == ElementType::Triangle) {
-        triangles = topology.elements;
-    } else {  // quads: the model is fitted on their two triangles each
-        for (std::size_t e = 0; e < topology.element_count(); ++e) {
-            const std::int32_t* q = &topology.elements[4 * e];
-            triangles.insert(triangles.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
-        }
-    }
+    std::vector<std::int32_t> triangles = surface_triangles(topology);  // quads: fitted on their two triangles each
     // Stored edges (Medit Edges/Ridges, Gmsh curves) are feature lines, and so
     // are the edges where stored triangles of different references meet.
     std::vector<std::int32_t> user_edges = mesh.elements_of(ElementType::Line);

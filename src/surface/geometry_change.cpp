@@ -12,19 +12,6 @@
 namespace dmo {
 namespace {
 
-// The surface triangles of a mesh: tet boundary faces, or the 2D elements (quads split).
-std::vector<std::int32_t> surface_triangles(const Mesh& mesh, const MeshFrame& frame, const Topology& t) {
-    if (frame.type == ElementType::Tetrahedron) return t.boundary_facets;
-    if (frame.type == ElementType::Triangle) return t.elements;
-    std::vector<std::int32_t> tris;
-    for (std::size_t e = 0; e < t.element_count(); ++e) {
-        const std::int32_t* q = &t.elements[4 * e];
-        tris.insert(tris.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
-    }
-    (void)mesh;
-    return tris;
-}
-
 double tet_volume(const std::vector<Vec3>& p, const std::vector<std::int32_t>& tets) {
     double six = 0;
     for (std::size_t e = 0; e + 4 <= tets.size(); e += 4)
@@ -53,7 +40,7 @@ GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Me
     g.diagonal = bounding_diagonal(before_points);
     for (std::size_t v = 0; v < before_points.size() && v < after.points.size(); ++v)
         g.max_vertex_move = std::max(g.max_vertex_move, norm(after.points[v] - before_points[v]));
-    const std::vector<std::int32_t> tris = surface_triangles(after, frame, t);
+    const std::vector<std::int32_t> tris = surface_triangles(t);
     if (frame.planar) {
         // Planar meshes: the boundary polyline is what can move; compare areas.
         const double a0 = signed_area(before_points, tris, frame.normal), a1 = signed_area(after.points, tris, frame.normal);
