@@ -47,7 +47,7 @@ for h in "${SIZES[@]}"; do
 import json, sys
 r = json.load(open(sys.argv[1])); h, t, run = sys.argv[2:5]; wall = float(sys.argv[6]) - float(sys.argv[5])
 s1 = r["history"][0]
-print("| %s | %d | %d | %s | %s | %.2f | %.0f | %.2f | %.4f | %.0f |" % (h, r["vertices"]["interior"] + r["vertices"]["surface"] + r["vertices"]["feature"] + r["vertices"]["corners"] + r["vertices"]["fixed"],
+print("| %s | %d | %d | %s | %s | %.2f | %.0f | %.2f | %.4f | %.0f |" % (h, sum(r["vertices"].values()),
       r["after"]["count"], t, run, 1e6 * s1["seconds"] / max(1, s1["updates"]), r["timing"]["sweep_updates_per_second"], wall,
       r["after"]["min"], r["memory"]["peak_bytes_per_element"]))
 PY
