@@ -12,6 +12,7 @@ option(DMO_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(DMO_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(DMO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DMO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DMO_MIMALLOC "Link the dmo tool with mimalloc when found (faster set-up: fewer page faults)" ON)
 option(DMO_NATIVE "Optimise for the build machine's CPU (-march=native: wider SIMD for the candidate batches)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)

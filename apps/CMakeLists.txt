@@ -5,4 +5,15 @@ file(GLOB DMO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dmo/*.cp
 add_executable(dmo_cli ${DMO_CLI_SOURCES})
 set_target_properties(dmo_cli PROPERTIES OUTPUT_NAME dmo)
 target_link_libraries(dmo_cli PRIVATE dmo CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json dmo_warnings)
+# mimalloc (optional, MIT): replaces malloc for the tool, with large OS pages
+# (see dmo/allocator.cpp). Not with the sanitizers, which bring their own allocator.
+if(DMO_MIMALLOC AND NOT DMO_SANITIZE)
+  find_package(mimalloc CONFIG)
+  if(mimalloc_FOUND)
+    target_link_libraries(dmo_cli PRIVATE mimalloc)
+    target_compile_definitions(dmo_cli PRIVATE DMO_HAVE_MIMALLOC)
+  else()
+    message(STATUS "mimalloc not found: the dmo tool uses the system allocator (apt-get install libmimalloc-dev)")
+  endif()
+endif()
 install(TARGETS dmo_cli RUNTIME DESTINATION bin)

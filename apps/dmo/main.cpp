@@ -21,6 +21,7 @@
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
 #include "dmo/surface.hpp"
+#include "allocator.hpp"
 #include "report_json.hpp"
 
 namespace {
@@ -181,7 +182,8 @@ int run_optimize(const OptimizeArgs& a) {
         getrusage(RUSAGE_SELF, &usage);
         const double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux: kilobytes
         j["memory"] = {{"peak_rss_bytes", peak_bytes},
-                       {"peak_bytes_per_element", q_after.empty() ? 0.0 : peak_bytes / static_cast<double>(q_after.size())}};
+                       {"peak_bytes_per_element", q_after.empty() ? 0.0 : peak_bytes / static_cast<double>(q_after.size())},
+                       {"allocator", dmo::cli::allocator_name()}};
         // Throughput of the sweeps alone (set-up excluded): the kernel figure.
         double sweep_seconds = 0;
         for (const dmo::SweepRecord& sweep : r.history) sweep_seconds += sweep.seconds;
@@ -249,6 +251,7 @@ int run_convert(const IoArgs& io) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    dmo::cli::use_large_pages(argv);
     CLI::App app{"dmo - Discrete Mesh Optimization: topology-preserving mesh quality improvement by moving vertices"};
     app.footer(kExitCodes);
     app.set_version_flag("--version", std::string("dmo ") + DMO_VERSION);

@@ -41,6 +41,15 @@ nlohmann::json to_json(const OptimizeOptions& o) {
             {"fast_path", o.fast_path}};
 }
 
+namespace {
+// An object keeps the phases' names; nlohmann orders keys alphabetically, so the order is also given.
+nlohmann::json setup_phases_json(const OptimizeReport& r) {
+    nlohmann::json seconds = nlohmann::json::object(), order = nlohmann::json::array();
+    for (const auto& [name, s] : r.setup_phases) seconds[name] = s, order.push_back(name);
+    return {{"seconds", seconds}, {"order", order}};
+}
+}  // namespace
+
 nlohmann::json to_json(const OptimizeReport& r) {
     nlohmann::json history = nlohmann::json::array();
     for (const SweepRecord& s : r.history)
@@ -57,6 +66,7 @@ nlohmann::json to_json(const OptimizeReport& r) {
             {"colors", r.colors},
             {"threads", r.threads},
             {"setup_seconds", r.setup_seconds},
+            {"setup_phases", setup_phases_json(r)},
             {"vertices",
              {{"interior", v.interior},
               {"boundary_sliding", v.boundary_sliding},

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dmo/metrics.hpp"
@@ -105,6 +106,8 @@ struct OptimizeReport {
     std::size_t vertex_updates = 0;   ///< vertex optimisations performed (skipped vertices not counted)
     double seconds = 0;               ///< wall time: set-up, colouring and all sweeps
     double setup_seconds = 0;         ///< of which set-up: topology, roles, surface estimate, colouring
+    /// The set-up by phase, in order ("renumber", "topology", "roles", "surface_model", ...), seconds each.
+    std::vector<std::pair<std::string, double>> setup_phases;
     int colors = 0;
     int threads = 1;
     std::string stop_reason;          ///< "converged: ...", "stalled: ...", or "iteration cap"

@@ -124,7 +124,29 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
             const auto vi = static_cast<std::int32_t>(v);
             bucket.clear();
             for (std::int32_t e : t.vertex_elements.row(v)) {
-                const int count = element_facets(type, &t.elements[static_cast<std::size_t>(e) * t.nodes], local);
+                const std::int32_t* el = &t.elements[static_cast<std::size_t>(e) * t.nodes];
+                if (type == ElementType::Tetrahedron) {
+                    // Facet f leaves out vertex f; v lists those of its facets where it
+                    // is the smallest: all three when it is the element's smallest
+                    // vertex, the one leaving out the only smaller vertex, else none.
+                    int p = 0, smaller = 0, q = -1;
+                    for (int j = 0; j < 4; ++j) {
+                        if (el[j] == vi) p = j;
+                        else if (el[j] < vi) ++smaller, q = j;
+                    }
+                    if (smaller >= 2) continue;
+                    for (int f = 0; f < 4; ++f) {
+                        if (f == p || (smaller == 1 && f != q)) continue;
+                        std::int32_t a = -1, b = -1;
+                        for (int j = 0; j < 4; ++j)
+                            if (j != p && j != f) (a < 0 ? a : b) = el[j];
+                        if (a > b) std::swap(a, b);
+                        const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+                        bucket.push_back({key, static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
+                    }
+                    continue;
+                }
+                const int count = element_facets(type, el, local);
                 for (int f = 0; f < count; ++f) {
                     std::array<std::int32_t, 3> k = local[f];
                     std::sort(k.begin(), k.begin() + facet_nodes);

@@ -90,9 +90,9 @@ struct CurveSpace {
 /// A polyline of input feature edges on a surface, with the surface guard.
 struct GuardedCurveSpace : CurveSpace {
     const SurfaceGuard* guard = nullptr;
-    const std::vector<Vec3>* current = nullptr;
+    const SurfaceGuard::Fan* fan = nullptr;  ///< prepared for this vertex
     std::int32_t vertex = 0;
-    bool admissible(const Vec3& x) const { return guard->admissible(vertex, vertex, x, *current); }
+    bool admissible(const Vec3& x) const { return guard->admissible(vertex, *fan, x); }
 };
 
 /// The tangent plane of a vertex on a given surface, mapped onto the surface
@@ -117,7 +117,7 @@ struct NormalLineSpace {
     static constexpr int dims = 1;
     using Param = std::array<double, 1>;
     const SurfaceGuard* guard = nullptr;
-    const std::vector<Vec3>* current = nullptr;
+    const SurfaceGuard::Fan* fan = nullptr;  ///< prepared for this vertex at its current position
     std::int32_t vertex = 0, k = 0;
     Vec3 origin{}, normal{};
     double reach = 0;
@@ -125,7 +125,7 @@ struct NormalLineSpace {
     Param start() const { return {0.0}; }
     Param extent() const { return {reach}; }
     Vec3 map(const Param& xi) const { return origin + xi[0] * normal; }
-    bool admissible(const Vec3& x) const { return guard->admissible(k, vertex, x, *current); }
+    bool admissible(const Vec3& x) const { return guard->admissible(k, *fan, x); }
 };
 
 /// The estimated surface: parameters (u, v) in the tangent frame of the
@@ -135,7 +135,7 @@ struct EstimatedSurfaceSpace {
     using Param = std::array<double, 2>;
     const SurfaceModel* model = nullptr;
     const SurfaceGuard* guard = nullptr;
-    const std::vector<Vec3>* current = nullptr;  ///< current positions (for the guard)
+    const SurfaceGuard::Fan* fan = nullptr;  ///< prepared for this vertex (current positions around it)
     std::int32_t vertex = 0;
     std::int32_t k = 0;
     Param p0{};
@@ -146,7 +146,7 @@ struct EstimatedSurfaceSpace {
     Vec3 map(const Param& xi) const { return model->surface_point(k, xi[0], xi[1]); }
     /// k's own patch, without the blend: screens the candidates (the best few are then mapped by `map`).
     Vec3 map_screen(const Param& xi) const { return model->patch_surface_point(k, xi[0], xi[1]); }
-    bool admissible(const Vec3& x) const { return guard->admissible(k, vertex, x, *current); }
+    bool admissible(const Vec3& x) const { return guard->admissible(k, *fan, x); }
 };
 
 }  // namespace dmo

@@ -113,11 +113,17 @@ GivenSurfaceSpace given_surface_space(const Context& c, std::int32_t v) {
     return space;
 }
 
-EstimatedSurfaceSpace estimated_surface_space(const Context& c, std::int32_t v) {
+// Per-thread buffers of a vertex update.
+struct UpdateScratch {
+    SearchScratch search;
+    SurfaceGuard::Fan fan;
+};
+
+EstimatedSurfaceSpace estimated_surface_space(const Context& c, std::int32_t v, const SurfaceGuard::Fan& fan) {
     EstimatedSurfaceSpace space;
     space.model = c.model.get();
     space.guard = c.guard.get();
-    space.current = &c.mesh.points;
+    space.fan = &fan;
     space.vertex = v;
     space.k = c.nearest[v];
     space.p0 = c.model->parameters(space.k, c.mesh.points[v]);
@@ -159,20 +165,24 @@ double accept(Context& c, std::int32_t v, const SearchResult<D>& r, const Evalua
 
 // Optimises one vertex in the candidate space of its role.
 template <class Evaluator>
-double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch& scratch) {
+double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch& u) {
+    SearchScratch& scratch = u.search;
     const VertexRole role = c.roles.role[v];
     if (role == VertexRole::Surface && !c.options.surface) {
-        const EstimatedSurfaceSpace space = estimated_surface_space(c, v);
+        c.guard->prepare(v, c.mesh.points, u.fan);
+        const EstimatedSurfaceSpace space = estimated_surface_space(c, v, u.fan);
         eval.gather(c.topology, c.mesh.points, v, c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
-        if (moves(c, r, eval)) c.nearest[v] = c.model->nearest_original(r.position, space.k);
+        const bool moved = moves(c, r, eval);
+        if (moved) c.nearest[v] = c.model->nearest_original(r.position, space.k);
         double move = accept(c, v, r, eval);
         if (c.topology.type == ElementType::Tetrahedron && c.options.boundary_offset) {
             // Then along the normal, within the guard's band: flat boundary
             // tets improve only if a vertex may leave the surface a little.
             NormalLineSpace line;
             line.guard = c.guard.get();
-            line.current = &c.mesh.points;
+            if (moved) c.guard->prepare(v, c.mesh.points, u.fan);  // v has moved
+            line.fan = &u.fan;
             line.vertex = v;
             line.k = c.nearest[v];
             line.origin = c.mesh.points[v];
@@ -197,10 +207,11 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, SearchScratch&
         GuardedCurveSpace space;
         static_cast<CurveSpace&>(space) = curve_space(c, v);
         space.guard = c.guard.get();
-        space.current = &c.mesh.points;
+        space.fan = &u.fan;
         space.vertex = v;
         SearchResult<1> r;
         if (role == VertexRole::Feature) {
+            c.guard->prepare(v, c.mesh.points, u.fan);
             eval.gather(c.topology, c.mesh.points, v, c.model->frame(v).normal, normals(c));
             r = search_vertex(space, eval, c.search, scratch);
         } else {
@@ -295,20 +306,40 @@ void check_mesh(const Mesh& mesh, const MeshFrame& frame, const OptimizeOptions&
     (void)mesh;
 }
 
-OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std::chrono::steady_clock::time_point t0) {
-    OptimizeReport report;
+// Records the set-up phase by phase (report.setup_phases).
+class PhaseClock {
+public:
+    explicit PhaseClock(OptimizeReport& report) : report_(report) {}
+    void lap(const char* name) {
+        const auto now = std::chrono::steady_clock::now();
+        report_.setup_phases.emplace_back(name, std::chrono::duration<double>(now - last_).count());
+        last_ = now;
+    }
+
+private:
+    OptimizeReport& report_;
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std::chrono::steady_clock::time_point t0,
+                                 OptimizeReport report) {
+    PhaseClock clock(report);
     Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}, {}};
     check_mesh(mesh, c.frame, options);
     c.topology = build_topology(c.frame.type, oriented_elements(mesh, c.frame), mesh.points.size());
+    clock.lap("topology");
     c.roles = assign_roles(mesh, c.topology, c.frame, options);
+    clock.lap("roles");
     const bool surface_mesh = c.frame.type != ElementType::Tetrahedron && !c.frame.planar;
     const bool sliding_tets = c.frame.type == ElementType::Tetrahedron && options.boundary == BoundaryMode::Slide;
     if ((surface_mesh && !options.surface) || sliding_tets) {
         c.model = build_surface_model(mesh, c.topology, options);
+        clock.lap("surface_model");
         const double tolerance = sliding_tets ? options.boundary_tolerance : options.surface_tolerance;
         const double diagonal = sliding_tets ? options.boundary_tolerance_diagonal : options.surface_tolerance_diagonal;
         c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), tolerance,
                                                  diagonal * bounding_diagonal(mesh.points));
+        clock.lap("surface_guard");
         if (surface_mesh) orient_like_model(c.topology, *c.model);
         assign_surface_roles(c.topology, *c.model, options.boundary == BoundaryMode::Fixed, c.roles);
         attach_feature_polylines(mesh, *c.model, c.roles);
@@ -317,6 +348,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         if (c.model->counts().reoriented_faces > 0)
             c.roles.warnings.push_back(std::to_string(c.model->counts().reoriented_faces) +
                                        " triangles are oriented against their neighbours; measured as reoriented");
+        clock.lap("surface_roles");
     }
     if (surface_mesh) c.element_normal = input_element_normals(c.topology, mesh.points);
     c.axes2 = plane_axes(c.frame.normal);
@@ -333,7 +365,9 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         for (std::int32_t w : ring) sum += norm(mesh.points[w] - mesh.points[v]);
         if (!ring.empty() && sum > 0) c.local_length[v] = sum / static_cast<double>(ring.size());
     }
+    clock.lap("local_lengths");
     const auto colors = color_vertices(c.topology.vertex_neighbors, movable);
+    clock.lap("coloring");
     report.colors = static_cast<int>(colors.size());
     const int threads = resolve_threads(options.threads);
     report.threads = threads;
@@ -367,6 +401,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     std::vector<std::uint8_t> touched_flag(mesh.points.size(), 0);
     std::vector<std::size_t> touched;
     const auto nodes = static_cast<std::size_t>(c.topology.nodes);
+    clock.lap("qualities");
     report.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int sweep = 1; sweep <= options.max_iterations; ++sweep) {
         const auto sweep_start = std::chrono::steady_clock::now();
@@ -391,7 +426,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             FastMeanRatioEvaluator<ElementType::Tetrahedron> fast_tet;
             FastMeanRatioEvaluator<ElementType::Triangle> fast_tri;
             FastSurfaceMeanRatioEvaluator fast_surface;
-            SearchScratch scratch;
+            UpdateScratch scratch;
             for (std::size_t gi = 0; gi < colors.size(); ++gi) {
                 // Symmetric sweeps: colours forward, then backward.
                 const auto& group = colors[sweep % 2 == 1 ? gi : colors.size() - 1 - gi];
@@ -482,7 +517,9 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     // Work in a cache-friendly vertex order; the caller's numbering is kept.
     const std::vector<std::int32_t> order = spatial_order(mesh.points);
     Mesh work = renumbered(mesh, order);
-    OptimizeReport report = optimize_in_order(work, options, t0);
+    OptimizeReport start;
+    start.setup_phases.emplace_back("validate_renumber", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    OptimizeReport report = optimize_in_order(work, options, t0, std::move(start));
     for (std::size_t i = 0; i < order.size(); ++i) mesh.points[static_cast<std::size_t>(order[i])] = work.points[i];
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report;

@@ -11,6 +11,7 @@
 // them (the other direction of the distance). This bounds the Hausdorff
 // distance between input and output surfaces both ways by construction.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -44,20 +45,101 @@ public:
         build_two_rings();
     }
 
-    /// True when vertex v may move to x: x and the edge midpoints and centroids
-    /// of v's surface triangles (with neighbours at `current` positions) lie near
-    /// the input faces around original vertex k.
-    bool admissible(std::int32_t k, std::int32_t v, const Vec3& x, const std::vector<Vec3>& current) const {
-        if (!near(k, x)) return false;
-        for (std::int32_t f : faces_.row(static_cast<std::size_t>(v))) {
+    /// What judging the candidates of one vertex update needs, gathered once
+    /// (prepare()) because none of it depends on the candidate: the other two
+    /// corners of each surface triangle of the vertex at their current
+    /// positions, its neighbours, and the input vertices whose coverage the move
+    /// can change, each with the triangles of the fan that decide it.
+    struct Fan {
+        std::int32_t vertex = -1;
+        std::vector<std::array<Vec3, 2>> corners;  ///< per face of the vertex: the other two corners
+        std::vector<Vec3> neighbors;               ///< current positions of the distinct neighbours
+        struct Watch {
+            Vec3 input;                            ///< the input position of the watched vertex
+            double limit2 = 0;
+            std::int32_t begin = 0, end = 0;       ///< its faces: watch_faces[begin, end) index `corners`
+        };
+        std::vector<Watch> watches;
+        std::vector<std::int32_t> watch_faces;
+    };
+
+    /// Prepares `fan` for moves of vertex v with the other vertices at `current`.
+    void prepare(std::int32_t v, const std::vector<Vec3>& current, Fan& fan) const {
+        fan.vertex = v;
+        fan.corners.clear();
+        fan.neighbors.clear();
+        fan.watches.clear();
+        fan.watch_faces.clear();
+        const auto faces = faces_.row(static_cast<std::size_t>(v));
+        thread_local std::vector<std::int32_t> ids;  // distinct neighbours (fans are small: linear search)
+        ids.clear();
+        for (std::int32_t f : faces) {
             const std::size_t i = 3 * static_cast<std::size_t>(f);
             int slot = 0;
             while (triangles_[i + slot] != v) ++slot;
-            const Vec3& a = current[triangles_[i + (slot + 1) % 3]];
-            const Vec3& b = current[triangles_[i + (slot + 2) % 3]];
-            if (!near(k, 0.5 * (x + a)) || !near(k, 0.5 * (x + b)) || !near(k, (1.0 / 3.0) * (x + a + b))) return false;
+            const std::int32_t a = triangles_[i + (slot + 1) % 3], b = triangles_[i + (slot + 2) % 3];
+            fan.corners.push_back({current[a], current[b]});
+            for (std::int32_t w : {a, b})
+                if (std::find(ids.begin(), ids.end(), w) == ids.end()) ids.push_back(w), fan.neighbors.push_back(current[w]);
         }
-        return keeps_input_vertices_covered(v, x, current);
+        // The other direction of the distance: an input vertex w (v itself or a
+        // neighbour) that lies within its tolerance of the current triangles
+        // around w must stay so when v moves. Every input vertex starts on its
+        // own fan, so by induction it stays within tolerance of the output
+        // surface and the Hausdorff distance is bounded both ways (a point that
+        // its fan no longer covers has been left to other faces and is not
+        // checked). Only the faces of w that contain v move with v: w is
+        // watched unless the others already cover it, or it is not covered now.
+        const Vec3& here = current[static_cast<std::size_t>(v)];
+        const auto watch = [&](std::int32_t w) {
+            const Vec3& p = points_[static_cast<std::size_t>(w)];
+            const double limit2 = limit2_[static_cast<std::size_t>(w)];
+            double fixed = std::numeric_limits<double>::infinity();  // faces of w without v
+            for (std::int32_t f : faces_.row(static_cast<std::size_t>(w))) {
+                const std::size_t i = 3 * static_cast<std::size_t>(f);
+                if (triangles_[i] == v || triangles_[i + 1] == v || triangles_[i + 2] == v) continue;
+                fixed = std::min(fixed, point_triangle_distance2(p, current[triangles_[i]], current[triangles_[i + 1]],
+                                                                 current[triangles_[i + 2]]));
+            }
+            if (fixed <= limit2) return;  // covered whatever v does
+            Fan::Watch entry{p, limit2, static_cast<std::int32_t>(fan.watch_faces.size()), 0};
+            double now = fixed;
+            for (std::size_t j = 0; j < faces.size(); ++j) {
+                const auto& [a, b] = fan.corners[j];
+                const std::size_t i = 3 * static_cast<std::size_t>(faces[j]);
+                if (w != v && triangles_[i] != w && triangles_[i + 1] != w && triangles_[i + 2] != w) continue;
+                fan.watch_faces.push_back(static_cast<std::int32_t>(j));
+                now = std::min(now, point_triangle_distance2(p, here, a, b));
+            }
+            if (now > limit2) {  // not covered now: left to other faces
+                fan.watch_faces.resize(static_cast<std::size_t>(entry.begin));
+                return;
+            }
+            entry.end = static_cast<std::int32_t>(fan.watch_faces.size());
+            fan.watches.push_back(entry);
+        };
+        watch(v);
+        for (std::int32_t w : ids) watch(w);
+    }
+
+    /// True when the prepared vertex may move to x: x and the edge midpoints
+    /// and centroids of its surface triangles lie near the input faces around
+    /// original vertex k, and the watched input vertices stay covered.
+    bool admissible(std::int32_t k, const Fan& fan, const Vec3& x) const {
+        if (!near(k, x)) return false;
+        for (const Vec3& a : fan.neighbors)
+            if (!near(k, 0.5 * (x + a))) return false;
+        for (const auto& [a, b] : fan.corners)
+            if (!near(k, (1.0 / 3.0) * (x + a + b))) return false;
+        for (const Fan::Watch& w : fan.watches) {
+            bool covered = false;
+            for (std::int32_t j = w.begin; j < w.end && !covered; ++j) {
+                const auto& [a, b] = fan.corners[static_cast<std::size_t>(fan.watch_faces[static_cast<std::size_t>(j)])];
+                covered = point_triangle_distance2(w.input, x, a, b) <= w.limit2;
+            }
+            if (!covered) return false;
+        }
+        return true;
     }
 
     /// The distance bound around original vertex k.
@@ -72,37 +154,6 @@ public:
     }
 
 private:
-    // The other direction of the distance: an input vertex w (v itself or a
-    // neighbour) that lies within its tolerance of the current triangles around
-    // w must stay so when v moves to x. Every input vertex starts on its own
-    // fan, so by induction it stays within tolerance of the output surface and
-    // the Hausdorff distance is bounded both ways (a point that its fan no
-    // longer covers has been left to other faces and is not checked here).
-    bool keeps_input_vertices_covered(std::int32_t v, const Vec3& x, const std::vector<Vec3>& current) const {
-        const auto fan_distance2 = [&](std::int32_t w, const Vec3& at) {  // input w to its fan, v at `at`
-            const Vec3& p = points_[static_cast<std::size_t>(w)];
-            double best = std::numeric_limits<double>::infinity();
-            for (std::int32_t f : faces_.row(static_cast<std::size_t>(w))) {
-                const std::size_t i = 3 * static_cast<std::size_t>(f);
-                Vec3 c[3];
-                for (int j = 0; j < 3; ++j) c[j] = triangles_[i + j] == v ? at : current[triangles_[i + j]];
-                best = std::min(best, point_triangle_distance2(p, c[0], c[1], c[2]));
-            }
-            return best;
-        };
-        const auto check = [&](std::int32_t w) {
-            const double limit2 = limit2_[static_cast<std::size_t>(w)];
-            return fan_distance2(w, x) <= limit2 || fan_distance2(w, current[static_cast<std::size_t>(v)]) > limit2;
-        };
-        if (!check(v)) return false;
-        for (std::int32_t f : faces_.row(static_cast<std::size_t>(v)))
-            for (int j = 0; j < 3; ++j) {
-                const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + j];
-                if (w != v && !check(w)) return false;  // a neighbour seen from two faces is checked twice: harmless
-            }
-        return true;
-    }
-
     // Per vertex: the faces of its two-ring, each once, its own faces first
     // (where an admissible point is found soonest).
     void build_two_rings() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <map>
 #include <numbers>
 #include <set>
@@ -36,38 +37,27 @@ std::vector<std::int32_t> reference_seams(const Mesh& mesh) {
 }
 
 // Angle in degrees between the (consistently oriented) normals of the two faces
-// of each edge; edges without exactly two faces get 180. Edges next to a sliver
-// face (mean ratio < 0.3: its normal says little about the surface) are marked.
+// of feature edge (a, b); edges without exactly two faces get 180. Edges next to
+// a sliver face (mean ratio < 0.3: its normal says little about the surface)
+// are marked.
 struct Dihedral {
     double angle = 180.0;
     bool sliver = false;
 };
-std::map<std::pair<std::int32_t, std::int32_t>, Dihedral> dihedral_angles(const SurfaceModel& model) {
-    std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::int32_t>> faces;
+Dihedral dihedral_angle(const SurfaceModel& model, std::int32_t a, std::int32_t b) {
+    const auto fs = model.edge_faces(a, b);
+    if (fs.size() != 2) return {};
     const std::vector<std::int32_t>& t = model.triangles();
-    for (std::size_t f = 0; f < t.size() / 3; ++f)
-        for (int j = 0; j < 3; ++j) {
-            const std::int32_t a = t[3 * f + j], b = t[3 * f + (j + 1) % 3];
-            faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<std::int32_t>(f));
-        }
-    std::map<std::pair<std::int32_t, std::int32_t>, Dihedral> angle;
-    for (const auto& [edge, fs] : faces) {
-        if (fs.size() != 2) {
-            angle[edge] = {};
-            continue;
-        }
-        Vec3 n[2];
-        bool sliver = false;
-        for (int i = 0; i < 2; ++i) {
-            n[i] = model.face_normal(fs[i]);
-            const std::int32_t* f = &t[3 * static_cast<std::size_t>(fs[i])];
-            const auto& p = model.points();
-            sliver = sliver || triangle_quality(Metric::MeanRatio, p[f[0]], p[f[1]], p[f[2]], n[i]) < 0.3;
-            if (model.face_reoriented(fs[i])) n[i] = -1.0 * n[i];
-        }
-        angle[edge] = {std::acos(std::clamp(dot(n[0], n[1]), -1.0, 1.0)) * 180.0 / std::numbers::pi, sliver};
+    const auto& p = model.points();
+    Vec3 n[2];
+    bool sliver = false;
+    for (int i = 0; i < 2; ++i) {
+        n[i] = model.face_normal(fs[i]);
+        const std::int32_t* f = &t[3 * static_cast<std::size_t>(fs[i])];
+        sliver = sliver || triangle_quality(Metric::MeanRatio, p[f[0]], p[f[1]], p[f[2]], n[i]) < 0.3;
+        if (model.face_reoriented(fs[i])) n[i] = -1.0 * n[i];
     }
-    return angle;
+    return {std::acos(std::clamp(dot(n[0], n[1]), -1.0, 1.0)) * 180.0 / std::numbers::pi, sliver};
 }
 
 // Feature edges of connected feature groups that are significant; plus every
@@ -75,14 +65,15 @@ std::map<std::pair<std::int32_t, std::int32_t>, Dihedral> dihedral_angles(const 
 std::vector<std::int32_t> significant_features(const SurfaceModel& model, const std::vector<std::int32_t>& user_edges,
                                                int min_edges, double strong_angle) {
     const std::vector<std::int32_t>& edges = model.feature_edges();
-    std::map<std::int32_t, std::int32_t> parent;  // union-find over feature vertices
+    // Union-find over the feature vertices (arrays over all vertices: no maps).
+    std::vector<std::int32_t> parent(model.vertex_count(), -1);
     auto find = [&](std::int32_t x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        while (parent[static_cast<std::size_t>(x)] != x)
+            x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
         return x;
     };
-    for (std::int32_t v : edges) parent.emplace(v, v);
-    for (std::size_t i = 0; i + 1 < edges.size(); i += 2) parent[find(edges[i])] = find(edges[i + 1]);
-    const auto angle = dihedral_angles(model);
+    for (std::int32_t v : edges) parent[static_cast<std::size_t>(v)] = v;
+    for (std::size_t i = 0; i + 1 < edges.size(); i += 2) parent[static_cast<std::size_t>(find(edges[i]))] = find(edges[i + 1]);
     struct Group {
         int edges = 0, measured = 0;        ///< all edges; edges between well-shaped faces
         double angle_sum = 0;               ///< over the measured edges
@@ -96,26 +87,38 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
             return steps[steps.size() / 2];
         }
     };
-    std::map<std::int32_t, Group> group;
-    std::map<std::int32_t, std::vector<double>> incident;  // per feature vertex: angles of its feature edges
+    std::vector<Group> groups;
+    std::vector<std::int32_t> group_of(model.vertex_count(), -1);  // per root vertex
+    auto group = [&](std::int32_t v) -> Group& {
+        std::int32_t& g = group_of[static_cast<std::size_t>(find(v))];
+        if (g < 0) g = static_cast<std::int32_t>(groups.size()), groups.emplace_back();
+        return groups[static_cast<std::size_t>(g)];
+    };
+    // Per feature vertex: how many feature edges, and the angles of the first two.
+    std::vector<std::uint8_t> incident(model.vertex_count(), 0);
+    std::vector<std::array<double, 2>> incident_angle(model.vertex_count());
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
-        Group& g = group[find(edges[i])];
+        Group& g = group(edges[i]);
         ++g.edges;
-        const auto it = angle.find({std::min(edges[i], edges[i + 1]), std::max(edges[i], edges[i + 1])});
-        const Dihedral d = it == angle.end() ? Dihedral{} : it->second;
+        const Dihedral d = dihedral_angle(model, edges[i], edges[i + 1]);
         if (!d.sliver) ++g.measured, g.angle_sum += d.angle;
         g.lo = std::min(g.lo, d.angle), g.hi = std::max(g.hi, d.angle);
-        for (const std::int32_t end : {edges[i], edges[i + 1]}) incident[end].push_back(d.angle);
+        for (const std::int32_t end : {edges[i], edges[i + 1]}) {
+            std::uint8_t& count = incident[static_cast<std::size_t>(end)];
+            if (count < 2) incident_angle[static_cast<std::size_t>(end)][count] = d.angle;
+            count = static_cast<std::uint8_t>(std::min(count + 1, 3));
+        }
     }
-    for (const auto& [v, angles] : incident)
-        if (angles.size() == 2) group[find(v)].steps.push_back(std::abs(angles[0] - angles[1]));
+    for (std::size_t v = 0; v < incident.size(); ++v)
+        if (incident[v] == 2)
+            group(static_cast<std::int32_t>(v)).steps.push_back(std::abs(incident_angle[v][0] - incident_angle[v][1]));
     // Is this a CAD-like model? It is if it has user edges or a long feature
     // line along which the dihedral angle changes smoothly (median change under
     // 2 degrees from edge to edge; the creases of a coarse organic model wander
     // by 7-12 degrees) or stays sharp.
     const auto sharp = [&](const Group& g) { return g.measured > 0 && g.mean() >= strong_angle; };
     bool cad = !user_edges.empty();
-    for (auto& [root, g] : group) cad = cad || (g.edges >= min_edges && (g.wander() < 2.0 || sharp(g)));
+    for (Group& g : groups) cad = cad || (g.edges >= min_edges && (g.wander() < 2.0 || sharp(g)));
     // A group is a feature when it is sharp (on average between well-shaped
     // faces), or machined (4 or more edges with the same angle, which
     // tessellation noise does not produce), or, on a CAD-like model, long or
@@ -126,7 +129,7 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
     const auto machined = [](const Group& g) { return g.edges >= 4 && g.hi - g.lo < 1.0; };
     std::vector<std::int32_t> kept;
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
-        const Group& g = group[find(edges[i])];
+        const Group& g = group(edges[i]);
         if (sharp(g) || machined(g) || (cad && (g.edges >= min_edges || g.measured == 0)))
             kept.insert(kept.end(), {edges[i], edges[i + 1]});
     }
@@ -150,19 +153,22 @@ std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topolo
     so.feature_angle = options.feature_angle;
     so.corner_angle = options.feature_angle;
     if (options.min_feature_edges <= 1) return std::make_unique<SurfaceModel>(mesh.points, triangles, so, user_edges, corners);
-    // First a look at the creases only, then the model with the significant ones.
+    // First a look at the creases only, then the model is finished with the significant ones.
     so.features_only = true;
-    const auto creases = std::make_unique<SurfaceModel>(mesh.points, triangles, so, user_edges, corners);
+    auto model = std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, user_edges, corners);
     so.features_only = false;
-    // Second pass without the fragments: dihedral features are taken as found,
-    // except small, shallow connected groups, which on scanned or coarse organic
-    // meshes are tessellation noise; pinning them would freeze the worst
-    // elements. The surface guard keeps the geometry where such a crease is
-    // then smoothed over.
-    std::vector<std::int32_t> kept = significant_features(*creases, user_edges, options.min_feature_edges, 2.0 * options.feature_angle);
-    if (kept.size() == creases->feature_edges().size()) return std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, std::move(user_edges), std::move(corners));
-    so.feature_angle = 180.0;  // only the kept edges (and boundary/non-manifold ones) are features
-    return std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, std::move(kept), std::move(corners));
+    // Dihedral features are taken as found, except small, shallow connected
+    // groups, which on scanned or coarse organic meshes are tessellation noise;
+    // pinning them would freeze the worst elements. The surface guard keeps the
+    // geometry where such a crease is then smoothed over.
+    std::vector<std::int32_t> kept = significant_features(*model, user_edges, options.min_feature_edges, 2.0 * options.feature_angle);
+    if (kept.size() == model->feature_edges().size()) {
+        model->complete(so, user_edges, corners);
+    } else {
+        so.feature_angle = 180.0;  // only the kept edges (and boundary/non-manifold ones) are features
+        model->complete(so, kept, corners);
+    }
+    return model;
 }
 
 void orient_like_model(Topology& topology, const SurfaceModel& model) {

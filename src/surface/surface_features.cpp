@@ -72,6 +72,11 @@ std::int32_t slot_of(const Csr& csr, std::size_t row, std::int32_t item) {
 
 }  // namespace
 
+std::span<const std::int32_t> SurfaceModel::edge_faces(std::int32_t a, std::int32_t b) const {
+    const std::int32_t e = edge_index(edges_, a, b);
+    return e < 0 ? std::span<const std::int32_t>{} : edge_faces_.row(static_cast<std::size_t>(e));
+}
+
 std::int32_t SurfaceModel::face_edge(std::int32_t f, std::int32_t a, std::int32_t b) const {
     const std::int32_t* t = &triangles_[3 * static_cast<std::size_t>(f)];
     for (int i = 0; i < 3; ++i) {

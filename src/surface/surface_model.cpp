@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "dmo/error.hpp"
@@ -96,7 +97,23 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
         face_unit_[f] = normalized(cross(b - a, c - a));
     }
     detect_features(options, user_feature_edges);
-    if (options.features_only) return;
+    if (!options.features_only) finish(options, user_corners);
+}
+
+void SurfaceModel::complete(const SurfaceModelOptions& options, const std::vector<std::int32_t>& feature_edges,
+                            const std::vector<std::int32_t>& user_corners) {
+    if (finished_) throw std::logic_error("SurfaceModel::complete: the model is already complete");
+    validate_input(points_, triangles_, feature_edges);
+    // Feature detection again, with these options and edges (its counts restart).
+    counts_.feature_edges = counts_.boundary_edges = counts_.non_manifold_edges = counts_.seam_edges = 0;
+    counts_.user_edges_ignored = 0;
+    detect_features(options, feature_edges);
+    finish(options, user_corners);
+}
+
+void SurfaceModel::finish(const SurfaceModelOptions& options, const std::vector<std::int32_t>& user_corners) {
+    const std::size_t n = points_.size();
+    finished_ = true;
     build_sectors();
     classify_vertices(options, user_corners);
     build_feature_lines();
@@ -287,12 +304,17 @@ void SurfaceModel::build_search(int threads) {
         if (kind_[v] == SurfaceVertexKind::Smooth) class_[v] = face_part_[static_cast<std::size_t>(vertex_faces_.row(v)[0])];
         if (kind_[v] == SurfaceVertexKind::Feature) class_[v] = parts + line_[v];
     }
+    // Vertices without faces (a tet mesh's interior) are not on the surface: in no tree.
+    const auto on_surface = [&](std::size_t v) { return !vertex_faces_.row(v).empty(); };
     std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(parts + lines + 1));
-    for (std::size_t v = 0; v < n; ++v) members[static_cast<std::size_t>(class_[v])].push_back(static_cast<std::int32_t>(v));
+    std::vector<std::int32_t> everyone;
+    for (std::size_t v = 0; v < n; ++v)
+        if (on_surface(v)) {
+            members[static_cast<std::size_t>(class_[v])].push_back(static_cast<std::int32_t>(v));
+            everyone.push_back(static_cast<std::int32_t>(v));
+        }
     class_tree_.clear();
     for (auto& m : members) class_tree_.emplace_back(points_, std::move(m));
-    std::vector<std::int32_t> everyone(n);
-    for (std::size_t v = 0; v < n; ++v) everyone[v] = static_cast<std::int32_t>(v);
     all_tree_ = KdTree(points_, std::move(everyone));
 
     // Certified radius: half the distance to the nearest member outside {v} and its one-ring.
@@ -302,6 +324,7 @@ void SurfaceModel::build_search(int threads) {
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
     for (std::int64_t vv = 0; vv < count; ++vv) {
         const auto v = static_cast<std::size_t>(vv);
+        if (!on_surface(v)) continue;
         const auto vi = static_cast<std::int32_t>(v);
         auto outside = [&](std::int32_t i) { return i != vi && !is_neighbor(vi, i); };
         const KdTree::Hit any = all_tree_.nearest(points_[v], outside);
@@ -336,7 +359,10 @@ std::int32_t SurfaceModel::walk_nearest(const Vec3& x, std::int32_t start, std::
 
 std::int32_t SurfaceModel::nearest_original(const Vec3& x, std::int32_t hint, bool same_kind) const {
     if (points_.empty()) return -1;
-    if (hint < 0 || static_cast<std::size_t>(hint) >= points_.size()) return all_tree_.nearest(x).index;
+    const bool valid_hint = hint >= 0 && static_cast<std::size_t>(hint) < points_.size();
+    if (!valid_hint) return all_tree_.nearest(x).index;
+    // A hint without faces has no one-ring to walk and no tree holds it: it answers for itself.
+    if (vertex_faces_.row(static_cast<std::size_t>(hint)).empty()) return hint;
     const std::int32_t cls = same_kind ? class_[static_cast<std::size_t>(hint)] : -1;
     const KdTree& tree = cls >= 0 ? class_tree_[static_cast<std::size_t>(cls)] : all_tree_;
     // A hint far from x would make a long walk: ask the tree.

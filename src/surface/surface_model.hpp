@@ -64,7 +64,8 @@ namespace dmo {
 struct SurfaceModelOptions {
     double feature_angle = 40.0;  ///< degrees: an edge whose two face normals differ by more is a feature edge
     /// Stop after orienting the faces and detecting the feature edges (for a
-    /// first look at the creases: no frames, patches or search structures).
+    /// first look at the creases: no frames, patches or search structures);
+    /// SurfaceModel::complete() then finishes the model with chosen feature edges.
     bool features_only = false;
     double corner_angle = 40.0;   ///< degrees: a feature line turning by more at a vertex makes the vertex a Corner
     /// The paper's rule (section 2.2): the Feature vertices of a face made only
@@ -117,6 +118,14 @@ public:
     /// triangle list not a multiple of 3 or non-finite coordinates.
     SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> triangles, const SurfaceModelOptions& options = {},
                  std::vector<std::int32_t> user_feature_edges = {}, std::vector<std::int32_t> user_corners = {});
+
+    /// Finishes a model built with `features_only`: the feature edges become
+    /// `feature_edges` (vertex pairs; plus boundary, non-manifold and seam edges)
+    /// when `options.feature_angle` is 180, else those of the angle plus the pairs
+    /// given; then sectors, kinds, curves, patches and search structures are built.
+    /// The result equals a model constructed with the same arguments.
+    void complete(const SurfaceModelOptions& options, const std::vector<std::int32_t>& feature_edges,
+                  const std::vector<std::int32_t>& user_corners);
 
     std::size_t vertex_count() const { return points_.size(); }
     const std::vector<Vec3>& points() const { return points_; }
@@ -172,12 +181,15 @@ public:
     /// vertices of the same surface part (faces connected across non-feature
     /// edges); Feature: those of the same feature line; Corner: all Corners.
     /// Otherwise (same_kind false, or hint out of range) all vertices count.
+    /// Only vertices of at least one triangle are candidates (a tet mesh's model
+    /// holds all its points; the interior ones are not on the surface).
     /// A greedy walk over the original one-ring graph from `hint` (when x is within
     /// 4 one-ring extents of it; else the tree answers directly) is accepted
     /// when certified (|x - o_c| below half the distance from o_c to the nearest
     /// class member outside its one-ring, which proves it nearest); otherwise an
     /// exact k-d tree query answers. Always returns the exact nearest member
-    /// (-1 only for an empty model).
+    /// (-1 for an empty model or one without triangles; a hint without faces
+    /// returns itself).
     std::int32_t nearest_original(const Vec3& x, std::int32_t hint, bool same_kind = true) const;
 
     /// Convenience: the estimate's point for x, from k = nearest_original(x, hint):
@@ -186,6 +198,8 @@ public:
 
     /// Feature edges as vertex pairs (a < b), sorted.
     const std::vector<std::int32_t>& feature_edges() const { return feature_edges_; }
+    /// The (non-degenerate) input triangles at edge (a, b); empty when it is not an edge.
+    std::span<const std::int32_t> edge_faces(std::int32_t a, std::int32_t b) const;
     /// Unit normal of input triangle f in its given orientation (zero if degenerate).
     Vec3 face_normal(std::int32_t f) const;
     /// Whether input triangle f is flipped in the internal consistent orientation.
@@ -211,6 +225,7 @@ private:
     void build_frames_and_patches(const SurfaceModelOptions& options);
     void build_blend_sets();
     void build_search(int threads);
+    void finish(const SurfaceModelOptions& options, const std::vector<std::int32_t>& user_corners);  ///< after detect_features
     struct FitScratch;  ///< per-thread buffers of fit_sector
     Vec3 fan_normal(std::size_t k, std::span<const std::int32_t> fan) const;
     Patch fit_sector(std::size_t k, std::int32_t s, const SurfaceModelOptions& options, FitScratch& scratch) const;
@@ -281,6 +296,7 @@ private:
     std::vector<double> class_radius2_, all_radius2_;  ///< per vertex: squared certified radius
 
     SurfaceModelCounts counts_;
+    bool finished_ = false;  ///< frames, patches and search structures built
 };
 
 }  // namespace dmo

@@ -53,6 +53,12 @@ for key in ("min", "mean", "percentiles", "inverted", "histogram"):
 assert r["timing"]["seconds"] > 0 and r["timing"]["vertex_updates"] > 0
 assert r["after"]["min"] >= r["before"]["min"]
 assert r["options"]["grid"] == 8 and r["options"]["depth"] == 3
+# The set-up by phase: named, in order, together within the set-up time.
+phases = r["setup_phases"]
+assert phases["order"][:2] == ["validate_renumber", "topology"], phases
+assert set(phases["order"]) == set(phases["seconds"])
+assert sum(phases["seconds"].values()) <= r["timing"]["setup_seconds"] * 1.001 + 1e-6
+assert r["memory"]["allocator"] in ("mimalloc (large OS pages)", "mimalloc", "system malloc")
 print("ok   report-keys")
 PY
 fi

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include "dmo/error.hpp"
 #include "mesh/vec.hpp"
@@ -538,7 +539,15 @@ TEST(SurfaceModel, IsolatedVerticesAndEmptyInput) {
     const auto lonely = static_cast<std::int32_t>(s.points.size() - 1);
     EXPECT_EQ(m.kind(lonely), SurfaceVertexKind::Corner);
     expect_finite_everywhere(m);
-    EXPECT_EQ(m.nearest_original({4, 4, 4}, 0, false), lonely);
+    // The isolated vertex is nearest to (4, 4, 4) but not on the surface: the
+    // nearest vertex of a triangle answers; asked from itself, it answers itself.
+    std::int32_t on_surface = 0;
+    for (std::int32_t v = 0; v < lonely; ++v)
+        if (norm(s.points[static_cast<std::size_t>(v)] - Vec3{4, 4, 4}) < norm(s.points[static_cast<std::size_t>(on_surface)] - Vec3{4, 4, 4}))
+            on_surface = v;
+    EXPECT_EQ(m.nearest_original({4, 4, 4}, 0, false), on_surface);
+    EXPECT_EQ(m.nearest_original({4, 4, 4}, -1), on_surface);
+    EXPECT_EQ(m.nearest_original({4, 4, 4}, lonely), lonely);
     const SurfaceModel empty({}, {});
     EXPECT_EQ(empty.nearest_original({0, 0, 0}, 0), -1);
     EXPECT_THROW(SurfaceModel(s.points, {0, 1}), InputError);
@@ -644,6 +653,35 @@ TEST(SurfaceModel, ConstructionDoesNotDependOnThreadCount) {
         EXPECT_EQ(a.frame(k).normal, b.frame(k).normal);
         EXPECT_EQ(a.surface_point(k, 0.02, -0.01), b.surface_point(k, 0.02, -0.01));
         EXPECT_EQ(a.nearest_original({0.3, 0.3, 0.9}, k), b.nearest_original({0.3, 0.3, 0.9}, k));
+    }
+}
+
+
+// A features-only model finished by complete() is the model built in one go,
+// with the same feature edges (given as user edges at angle 180, the way the
+// optimizer passes its filtered set).
+TEST(SurfaceModel, CompleteEqualsDirectConstruction) {
+    const Surface s = test::cube_surface(6);
+    SurfaceModelOptions first;
+    first.features_only = true;
+    SurfaceModel staged(s.points, s.triangles, first);
+    std::vector<std::int32_t> edges = staged.feature_edges();
+    edges.resize(edges.size() / 2);  // keep only some of the creases
+    SurfaceModelOptions only_given;
+    only_given.feature_angle = 180.0;
+    staged.complete(only_given, edges, {});
+    const SurfaceModel direct(s.points, s.triangles, only_given, edges, {});
+    EXPECT_THROW(staged.complete(only_given, edges, {}), std::logic_error);
+    ASSERT_EQ(staged.feature_edges(), direct.feature_edges());
+    EXPECT_EQ(staged.counts().feature_edges, direct.counts().feature_edges);
+    EXPECT_EQ(staged.counts().corner, direct.counts().corner);
+    EXPECT_EQ(staged.counts().feature_lines, direct.counts().feature_lines);
+    for (std::int32_t k = 0; k < static_cast<std::int32_t>(s.points.size()); ++k) {
+        ASSERT_EQ(staged.kind(k), direct.kind(k));
+        EXPECT_EQ(staged.frame(k).normal, direct.frame(k).normal);
+        const Vec3 a = staged.surface_point(k, 0.01, -0.02), b = direct.surface_point(k, 0.01, -0.02);
+        EXPECT_EQ(a, b);
+        EXPECT_EQ(staged.nearest_original(a, k), direct.nearest_original(b, k));
     }
 }
 
