@@ -28,7 +28,13 @@ public:
     /// bound (long CAD triangles would otherwise allow large deviations).
     SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance, double cap)
         : points_(points), triangles_(std::move(triangles)), tolerance_(tolerance) {
-        faces_ = build_topology(ElementType::Triangle, triangles_, points_.size()).vertex_elements;
+        faces_ = vertex_faces(triangles_, points_.size());
+        spheres_.resize(triangles_.size() / 3);
+        for (std::size_t f = 0; f < spheres_.size(); ++f) {
+            const Vec3 &a = points_[triangles_[3 * f]], &b = points_[triangles_[3 * f + 1]], &c = points_[triangles_[3 * f + 2]];
+            const Vec3 centre = (1.0 / 3.0) * (a + b + c);
+            spheres_[f] = {centre, std::max({norm(a - centre), norm(b - centre), norm(c - centre)})};
+        }
         limit2_.assign(points_.size(), 0.0);
         for (std::size_t v = 0; v < points_.size(); ++v) {
             double sum = 0;
@@ -126,11 +132,12 @@ public:
     /// and centroids of its surface triangles lie near the input faces around
     /// original vertex k, and the watched input vertices stay covered.
     bool admissible(std::int32_t k, const Fan& fan, const Vec3& x) const {
-        if (!near(k, x)) return false;
+        std::size_t hint = 0;  // the face that took the last point is tried first for the next
+        if (!near(k, x, hint)) return false;
         for (const Vec3& a : fan.neighbors)
-            if (!near(k, 0.5 * (x + a))) return false;
+            if (!near(k, 0.5 * (x + a), hint)) return false;
         for (const auto& [a, b] : fan.corners)
-            if (!near(k, (1.0 / 3.0) * (x + a + b))) return false;
+            if (!near(k, (1.0 / 3.0) * (x + a + b), hint)) return false;
         for (const Fan::Watch& w : fan.watches) {
             bool covered = false;
             for (std::int32_t j = w.begin; j < w.end && !covered; ++j) {
@@ -145,12 +152,20 @@ public:
     /// The distance bound around original vertex k.
     double limit(std::int32_t k) const { return std::sqrt(limit2_[static_cast<std::size_t>(k)]); }
 
-    /// True when x lies within the tolerance of the input faces of the two-ring of original vertex k.
-    bool near(std::int32_t k, const Vec3& x) const {
-        const double limit2 = limit2_[static_cast<std::size_t>(k)];
-        for (std::int32_t f : two_ring_.row(static_cast<std::size_t>(k)))
-            if (near_face(f, x, limit2)) return true;
+    /// True when x lies within the tolerance of the input faces of the two-ring
+    /// of original vertex k. `hint`: the position in the two-ring of the face to
+    /// try first; set to the face that took x.
+    bool near(std::int32_t k, const Vec3& x, std::size_t& hint) const {
+        const double limit2 = limit2_[static_cast<std::size_t>(k)], limit = std::sqrt(limit2);
+        const auto ring = two_ring_.row(static_cast<std::size_t>(k));
+        if (hint < ring.size() && near_face(ring[hint], x, limit, limit2)) return true;
+        for (std::size_t i = 0; i < ring.size(); ++i)
+            if (i != hint && near_face(ring[i], x, limit, limit2)) return hint = i, true;
         return false;
+    }
+    bool near(std::int32_t k, const Vec3& x) const {
+        std::size_t hint = 0;
+        return near(k, x, hint);
     }
 
 private:
@@ -172,9 +187,26 @@ private:
         }
     }
 
-    bool near_face(std::int32_t f, const Vec3& x, double limit2) const {
+    // Within `limit` of input face f; most faces of a two-ring are ruled out by their bounding sphere.
+    bool near_face(std::int32_t f, const Vec3& x, double limit, double limit2) const {
+        const Sphere& s = spheres_[static_cast<std::size_t>(f)];
+        const double reach = s.radius + limit;
+        if (norm2(x - s.centre) > reach * reach) return false;
         const std::size_t i = 3 * static_cast<std::size_t>(f);
         return point_triangle_distance2(x, points_[triangles_[i]], points_[triangles_[i + 1]], points_[triangles_[i + 2]]) <= limit2;
+    }
+
+    // Faces of each vertex, ascending (degenerate ones too: they bound the distance like any other).
+    static Csr vertex_faces(const std::vector<std::int32_t>& triangles, std::size_t vertex_count) {
+        Csr csr;
+        csr.offsets.assign(vertex_count + 1, 0);
+        for (std::int32_t v : triangles) ++csr.offsets[static_cast<std::size_t>(v) + 1];
+        for (std::size_t v = 0; v < vertex_count; ++v) csr.offsets[v + 1] += csr.offsets[v];
+        csr.items.resize(triangles.size());
+        std::vector<std::int32_t> fill(csr.offsets.begin(), csr.offsets.end() - 1);
+        for (std::size_t i = 0; i < triangles.size(); ++i)
+            csr.items[static_cast<std::size_t>(fill[static_cast<std::size_t>(triangles[i])]++)] = static_cast<std::int32_t>(i / 3);
+        return csr;
     }
 
     std::vector<Vec3> points_;  ///< input positions (a copy: the mesh moves)
@@ -183,6 +215,11 @@ private:
     Csr faces_;
     Csr two_ring_;
     std::vector<double> limit2_;
+    struct Sphere {
+        Vec3 centre;
+        double radius;
+    };
+    std::vector<Sphere> spheres_;  ///< per input face: a bounding sphere
 };
 
 }  // namespace dmo

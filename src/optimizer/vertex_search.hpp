@@ -64,6 +64,26 @@ inline int argmax(const std::vector<double>& q, int count) {
     return best;
 }
 
+/// The K largest finite-or-not values above -infinity, best first (ties: lower
+/// index), as (value, index) in `out`; returns how many. The order is that of
+/// K successive argmax() calls.
+template <int K>
+int best_few(const std::vector<double>& q, int count, std::array<std::pair<double, int>, K>& out) {
+    int found = 0;
+    for (int idx = 0; idx < count; ++idx) {
+        const double v = q[static_cast<std::size_t>(idx)];
+        if (v == -std::numeric_limits<double>::infinity()) continue;
+        if (found == K && !(v > out[K - 1].first)) continue;
+        int at = found < K ? found++ : K - 1;
+        while (at > 0 && v > out[static_cast<std::size_t>(at - 1)].first) {  // strict: an equal earlier index stays ahead
+            out[static_cast<std::size_t>(at)] = out[static_cast<std::size_t>(at - 1)];
+            --at;
+        }
+        out[static_cast<std::size_t>(at)] = {v, idx};
+    }
+    return found;
+}
+
 /// Parameters of candidate `index` (last axis fastest).
 template <class Axes, class Space>
 typename Space::Param params_of(const Axes& axis, int index, int n, const Space&) {
@@ -151,14 +171,13 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
             eval.batch(scratch.positions.data(), count, scratch.qualities.data(), -std::numeric_limits<double>::infinity(), false);
             constexpr int kRefine = 8;
             std::array<std::pair<double, int>, kRefine> top{};
-            int found = 0;
-            for (; found < kRefine; ++found) {
-                const int i = argmax(scratch.qualities, count);
-                if (scratch.qualities[static_cast<std::size_t>(i)] == -std::numeric_limits<double>::infinity()) break;
-                scratch.qualities[static_cast<std::size_t>(i)] = -std::numeric_limits<double>::infinity();
+            // The kRefine best screened candidates (ties: lower index) in one pass.
+            const int found = best_few<kRefine>(scratch.qualities, count, top);
+            for (int r = 0; r < found; ++r) {
+                const int i = top[static_cast<std::size_t>(r)].second;
                 Vec3& x = scratch.positions[static_cast<std::size_t>(i)];
                 x = space.map(params_of(axis, i, p.n, space));
-                top[static_cast<std::size_t>(found)] = {eval.exact(x), i};
+                top[static_cast<std::size_t>(r)].first = eval.exact(x);
             }
             // Best exact value first (ties: lower index), then the first admissible one.
             std::sort(top.begin(), top.begin() + found,

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "dmo/error.hpp"
-
 #include "mesh/vec.hpp"
+#include "parallel/thread_count.hpp"
 #include "surface/surface_model.hpp"
 
 namespace dmo {
@@ -23,7 +23,12 @@ Edge sorted_edge(std::int32_t a, std::int32_t b) { return a < b ? Edge{a, b} : E
 // derived from it are independent of the union order.
 struct DisjointSets {
     std::vector<std::int32_t> parent;
-    explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+    DisjointSets() = default;
+    explicit DisjointSets(std::size_t n) { reset(n); }
+    void reset(std::size_t n) {
+        parent.resize(n);
+        std::iota(parent.begin(), parent.end(), 0);
+    }
     std::int32_t find(std::int32_t x) {
         while (parent[static_cast<std::size_t>(x)] != x) {
             parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
@@ -37,15 +42,18 @@ struct DisjointSets {
         if (a < b) std::swap(a, b);
         parent[static_cast<std::size_t>(a)] = b;
     }
-    // Dense labels 0.. in order of each set's smallest member.
-    std::vector<std::int32_t> labels(std::int32_t* count) {
-        std::vector<std::int32_t> label(parent.size(), -1);
+    // Dense labels 0.. in order of each set's smallest member (roots are smallest members).
+    std::int32_t label_into(std::int32_t* label) {
         std::int32_t next = 0;
         for (std::size_t i = 0; i < parent.size(); ++i) {
             const auto root = static_cast<std::size_t>(find(static_cast<std::int32_t>(i)));
-            if (label[root] < 0) label[root] = next++;
-            label[i] = label[root];
+            label[i] = root == i ? next++ : label[root];
         }
+        return next;
+    }
+    std::vector<std::int32_t> labels(std::int32_t* count) {
+        std::vector<std::int32_t> label(parent.size(), -1);
+        const std::int32_t next = label_into(label.data());
         if (count) *count = next;
         return label;
     }
@@ -88,31 +96,33 @@ std::int32_t SurfaceModel::face_edge(std::int32_t f, std::int32_t a, std::int32_
 }
 
 void SurfaceModel::build_edges() {
-    struct Rec {
-        Edge e;
-        std::int32_t face;
-        std::int32_t local;  ///< edge (t[local], t[local + 1]) of the input triangle
-    };
-    std::vector<Rec> recs;
+    // One 64-bit key per face edge: (smaller vertex, larger vertex) in the high
+    // bits, then the face and the edge's place in it, so one integer sort
+    // groups the edges in vertex-pair order with their faces ascending.
     const std::size_t faces = triangles_.size() / 3;
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> recs;  // (pair, face * 4 + local)
     recs.reserve(3 * faces);
     for (std::size_t f = 0; f < faces; ++f) {
         if (degenerate_[f]) continue;
         const std::int32_t* t = &triangles_[3 * f];
-        for (int i = 0; i < 3; ++i) recs.push_back({sorted_edge(t[i], t[(i + 1) % 3]), static_cast<std::int32_t>(f), i});
+        for (int i = 0; i < 3; ++i) {
+            const Edge e = sorted_edge(t[i], t[(i + 1) % 3]);
+            recs.emplace_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(e[0])) << 32) | static_cast<std::uint32_t>(e[1]),
+                              4 * static_cast<std::uint64_t>(f) + static_cast<std::uint64_t>(i));
+        }
     }
-    std::sort(recs.begin(), recs.end(), [](const Rec& a, const Rec& b) { return a.e < b.e || (a.e == b.e && a.face < b.face); });
+    std::sort(recs.begin(), recs.end());
     edges_.clear();
     edge_faces_ = Csr{};
     face_edges_.assign(3 * faces, -1);
     for (std::size_t i = 0; i < recs.size(); ++i) {
-        if (i == 0 || recs[i].e != recs[i - 1].e) {
+        if (i == 0 || recs[i].first != recs[i - 1].first) {
             if (i > 0) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
-            edges_.push_back(recs[i].e);
+            edges_.push_back({static_cast<std::int32_t>(recs[i].first >> 32), static_cast<std::int32_t>(recs[i].first & 0xffffffffu)});
         }
-        edge_faces_.items.push_back(recs[i].face);
-        face_edges_[3 * static_cast<std::size_t>(recs[i].face) + static_cast<std::size_t>(recs[i].local)] =
-            static_cast<std::int32_t>(edges_.size() - 1);
+        const auto face = static_cast<std::int32_t>(recs[i].second / 4);
+        edge_faces_.items.push_back(face);
+        face_edges_[3 * static_cast<std::size_t>(face) + recs[i].second % 4] = static_cast<std::int32_t>(edges_.size() - 1);
     }
     if (!recs.empty()) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
 }
@@ -203,20 +213,28 @@ void SurfaceModel::build_sectors() {
     const std::size_t n = points_.size(), faces = triangles_.size() / 3;
     slot_sector_.assign(vertex_faces_.items.size(), -1);
     sector_count_.assign(n, 0);
-    for (std::size_t k = 0; k < n; ++k) {
-        const auto row = vertex_faces_.row(k);
-        DisjointSets sets(row.size());
-        for (std::size_t i = 0; i < row.size(); ++i) {
-            const std::int32_t* t = &oriented_[3 * static_cast<std::size_t>(row[i])];
-            for (int j = 0; j < 3; ++j) {
-                if (t[j] == static_cast<std::int32_t>(k)) continue;
-                const auto e = static_cast<std::size_t>(face_edge(row[i], static_cast<std::int32_t>(k), t[j]));
-                if (edge_feature_[e]) continue;
-                for (std::int32_t g : edge_faces_.row(e)) sets.unite(static_cast<std::int32_t>(i), slot_of(vertex_faces_, k, g));
+    // Vertices are independent and write their own slots: in parallel.
+    const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel num_threads(n < 4096 ? 1 : resolve_threads(threads_))
+    {
+        DisjointSets sets;
+#pragma omp for schedule(static, 512)
+        for (std::int64_t ki = 0; ki < count; ++ki) {
+            const auto k = static_cast<std::size_t>(ki);
+            const auto row = vertex_faces_.row(k);
+            sets.reset(row.size());
+            for (std::size_t i = 0; i < row.size(); ++i) {
+                const std::int32_t* t = &oriented_[3 * static_cast<std::size_t>(row[i])];
+                for (int j = 0; j < 3; ++j) {
+                    if (t[j] == static_cast<std::int32_t>(k)) continue;
+                    const auto e = static_cast<std::size_t>(face_edge(row[i], static_cast<std::int32_t>(k), t[j]));
+                    if (edge_feature_[e]) continue;
+                    for (std::int32_t g : edge_faces_.row(e))
+                        if (g != row[i]) sets.unite(static_cast<std::int32_t>(i), slot_of(vertex_faces_, k, g));
+                }
             }
+            sector_count_[k] = sets.label_into(&slot_sector_[static_cast<std::size_t>(vertex_faces_.offsets[k])]);
         }
-        const std::vector<std::int32_t> label = sets.labels(&sector_count_[k]);
-        std::copy(label.begin(), label.end(), slot_sector_.begin() + vertex_faces_.offsets[k]);
     }
     DisjointSets parts(faces);
     for (std::size_t e = 0; e < edges_.size(); ++e) {

@@ -48,6 +48,7 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
                            std::vector<std::int32_t> user_feature_edges, std::vector<std::int32_t> user_corners)
     : points_(std::move(points)), triangles_(std::move(triangles)) {
     validate_input(points_, triangles_, user_feature_edges);
+    threads_ = options.threads;
     const std::size_t n = points_.size(), faces = triangles_.size() / 3;
     degenerate_.assign(faces, 0);
     for (std::size_t f = 0; f < faces; ++f) {
@@ -114,6 +115,7 @@ void SurfaceModel::complete(const SurfaceModelOptions& options, const std::vecto
 void SurfaceModel::finish(const SurfaceModelOptions& options, const std::vector<std::int32_t>& user_corners) {
     const std::size_t n = points_.size();
     finished_ = true;
+    threads_ = options.threads;
     build_sectors();
     classify_vertices(options, user_corners);
     build_feature_lines();
@@ -263,31 +265,50 @@ void SurfaceModel::build_frames_and_patches(const SurfaceModelOptions& options) 
 // Patch P of (k, sector s) blends with itself and, for each face of the sector
 // and each other vertex j of the face, the patch of j's sector holding the face.
 void SurfaceModel::build_blend_sets() {
-    blend_ = Csr{};
-    std::vector<std::int32_t> set;
-    for (std::size_t k = 0; k < points_.size(); ++k) {
-        const auto row = vertex_faces_.row(k);
-        const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
-        for (std::int32_t s = 0; s < sector_count_[k]; ++s) {
-            const std::int32_t self = patch_begin_[k] + s;
-            set.clear();
-            for (std::size_t i = 0; i < row.size(); ++i) {
-                if (slot_sector_[base + i] != s) continue;
-                const auto f = static_cast<std::size_t>(row[i]);
-                for (int c = 0; c < 3; ++c) {
-                    const auto j = static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(c)]);
-                    if (j == k) continue;
-                    const auto rj = vertex_faces_.row(j);
-                    const auto slot = static_cast<std::size_t>(std::lower_bound(rj.begin(), rj.end(), row[i]) - rj.begin());
-                    set.push_back(patch_begin_[j] + slot_sector_[static_cast<std::size_t>(vertex_faces_.offsets[j]) + slot]);
+    // Vertex chunks in parallel, each into its own list, concatenated in
+    // vertex order: the same Csr for any thread count.
+    const std::size_t n = points_.size();
+    const int chunks = n < 4096 ? 1 : std::max(1, resolve_threads(threads_));
+    std::vector<Csr> part(static_cast<std::size_t>(chunks));
+#pragma omp parallel for schedule(static, 1) num_threads(chunks)
+    for (int c = 0; c < chunks; ++c) {
+        Csr& out = part[static_cast<std::size_t>(c)];
+        out.offsets.clear();
+        std::vector<std::int32_t> set;
+        for (std::size_t k = n * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunks);
+             k < n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(chunks); ++k) {
+            const auto row = vertex_faces_.row(k);
+            const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
+            for (std::int32_t s = 0; s < sector_count_[k]; ++s) {
+                const std::int32_t self = patch_begin_[k] + s;
+                set.clear();
+                for (std::size_t i = 0; i < row.size(); ++i) {
+                    if (slot_sector_[base + i] != s) continue;
+                    const auto f = static_cast<std::size_t>(row[i]);
+                    for (int corner = 0; corner < 3; ++corner) {
+                        const auto j = static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(corner)]);
+                        if (j == k) continue;
+                        const auto rj = vertex_faces_.row(j);
+                        const auto slot = static_cast<std::size_t>(std::lower_bound(rj.begin(), rj.end(), row[i]) - rj.begin());
+                        set.push_back(patch_begin_[j] + slot_sector_[static_cast<std::size_t>(vertex_faces_.offsets[j]) + slot]);
+                    }
                 }
+                std::sort(set.begin(), set.end());
+                set.erase(std::unique(set.begin(), set.end()), set.end());
+                out.items.push_back(self);
+                out.items.insert(out.items.end(), set.begin(), set.end());
+                out.offsets.push_back(static_cast<std::int32_t>(out.items.size()));  // row ends, local
             }
-            std::sort(set.begin(), set.end());
-            set.erase(std::unique(set.begin(), set.end()), set.end());
-            blend_.items.push_back(self);
-            blend_.items.insert(blend_.items.end(), set.begin(), set.end());
-            blend_.offsets.push_back(static_cast<std::int32_t>(blend_.items.size()));
         }
+    }
+    blend_ = Csr{};
+    std::size_t total = 0;
+    for (const Csr& p : part) total += p.items.size();
+    blend_.items.reserve(total);
+    for (const Csr& p : part) {
+        const auto shift = static_cast<std::int32_t>(blend_.items.size());
+        blend_.items.insert(blend_.items.end(), p.items.begin(), p.items.end());
+        for (std::int32_t end : p.offsets) blend_.offsets.push_back(shift + end);
     }
 }
 
@@ -313,9 +334,13 @@ void SurfaceModel::build_search(int threads) {
             members[static_cast<std::size_t>(class_[v])].push_back(static_cast<std::int32_t>(v));
             everyone.push_back(static_cast<std::int32_t>(v));
         }
-    class_tree_.clear();
-    for (auto& m : members) class_tree_.emplace_back(points_, std::move(m));
+    const std::size_t surface_vertices = everyone.size();
     all_tree_ = KdTree(points_, std::move(everyone));
+    class_tree_.clear();
+    for (auto& m : members) {
+        if (m.size() == surface_vertices) class_tree_.push_back(all_tree_);  // one class holds every vertex: the same tree
+        else class_tree_.emplace_back(points_, std::move(m));
+    }
 
     // Certified radius: half the distance to the nearest member outside {v} and its one-ring.
     class_radius2_.assign(n, 0.0);

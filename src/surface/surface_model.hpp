@@ -297,6 +297,7 @@ private:
 
     SurfaceModelCounts counts_;
     bool finished_ = false;  ///< frames, patches and search structures built
+    int threads_ = 0;        ///< for the parallel construction steps (SurfaceModelOptions::threads)
 };
 
 }  // namespace dmo
