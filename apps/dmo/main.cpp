@@ -2,12 +2,15 @@
 //
 // Exit codes: 0 success; 1 unexpected internal error; 2 invalid command line
 // or options; 3 unreadable or invalid input mesh; 4 output could not be written.
+#include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fmt/core.h>
 #include <fstream>
@@ -96,10 +99,30 @@ struct OptimizeArgs {
     bool quiet = false;
 };
 
+// Reads the input while OpenMP starts the optimizer's worker threads: their
+// creation and first scheduling take milliseconds (more on virtual machines),
+// which would otherwise fall on the first parallel step of the set-up.
+dmo::Mesh read_input(const IoArgs& io, int threads) {
+    dmo::Mesh mesh;
+    std::exception_ptr error;
+#pragma omp parallel num_threads(threads > 0 ? threads : omp_get_max_threads())
+    {
+#pragma omp master
+        try {
+            mesh = dmo::read_mesh(io.input, dmo::parse_format(io.format));
+        } catch (...) {
+            error = std::current_exception();
+        }
+    }
+    if (error) std::rethrow_exception(error);
+    return mesh;
+}
+
 int run_optimize(const OptimizeArgs& a) {
     refuse_overwrite(a.io);
     const dmo::WriteOptions wopt = write_options(a.io);
-    dmo::Mesh mesh = dmo::read_mesh(a.io.input, dmo::parse_format(a.io.format));
+    if (a.threads < 0) throw dmo::OptionError("--threads must not be negative");
+    dmo::Mesh mesh = read_input(a.io, a.threads);
     const auto t0 = std::chrono::steady_clock::now();
     dmo::OptimizeOptions o;
     o.metric = dmo::parse_metric(a.metric);
