@@ -99,6 +99,8 @@ struct OptimizeArgs {
     bool quiet = false;
 };
 
+char** g_argv = nullptr;  ///< main's arguments (the large-page restart repeats them)
+
 // Reads the input while OpenMP starts the optimizer's worker threads: their
 // creation and first scheduling take milliseconds (more on virtual machines),
 // which would otherwise fall on the first parallel step of the set-up.
@@ -122,6 +124,7 @@ int run_optimize(const OptimizeArgs& a) {
     refuse_overwrite(a.io);
     const dmo::WriteOptions wopt = write_options(a.io);
     if (a.threads < 0) throw dmo::OptionError("--threads must not be negative");
+    dmo::cli::use_large_pages(g_argv, a.io.input);
     dmo::Mesh mesh = read_input(a.io, a.threads);
     const auto t0 = std::chrono::steady_clock::now();
     dmo::OptimizeOptions o;
@@ -274,7 +277,7 @@ int run_convert(const IoArgs& io) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    dmo::cli::use_large_pages(argv);
+    g_argv = argv;
     CLI::App app{"dmo - Discrete Mesh Optimization: topology-preserving mesh quality improvement by moving vertices"};
     app.footer(kExitCodes);
     app.set_version_flag("--version", std::string("dmo ") + DMO_VERSION);
