@@ -124,7 +124,7 @@ int run_optimize(const OptimizeArgs& a) {
     refuse_overwrite(a.io);
     const dmo::WriteOptions wopt = write_options(a.io);
     if (a.threads < 0) throw dmo::OptionError("--threads must not be negative");
-    dmo::cli::use_large_pages(g_argv, a.io.input);
+    dmo::cli::use_large_pages(g_argv);
     dmo::Mesh mesh = read_input(a.io, a.threads);
     const auto t0 = std::chrono::steady_clock::now();
     dmo::OptimizeOptions o;
