@@ -67,7 +67,9 @@ struct OptimizeOptions {
     double boundary_tolerance_diagonal = 1e-3;
     /// Tet boundaries: after its search on the estimated surface, a boundary
     /// vertex is also searched along the surface normal, within the boundary
-    /// tolerance (the surface guard still bounds the distance both ways).
+    /// tolerance (the surface guard still bounds the distance both ways), when
+    /// its quality is then still below the focus band (the current minimum +
+    /// `focus`; every vertex when focus <= 0): the offset is for the worst tets.
     /// false: boundary vertices stay on the estimated surface (flat faces stay flat).
     bool boundary_offset = true;
     /// Degrees: an edge whose two face normals (planar: boundary segments) differ

@@ -72,6 +72,9 @@ struct Context {
     /// orientation (folding) is judged against it, not against a vertex normal
     /// that averages across a crease.
     std::vector<Vec3> element_normal;
+    /// Tet boundaries: the search along the normal is for vertices below this
+    /// quality (the focus band above the current minimum; infinity without focus).
+    double offset_below = std::numeric_limits<double>::infinity();
 };
 
 
@@ -176,7 +179,8 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
         const bool moved = moves(c, r, eval);
         if (moved) c.nearest[v] = c.model->nearest_original(r.position, space.k);
         double move = accept(c, v, r, eval);
-        if (c.topology.type == ElementType::Tetrahedron && c.options.boundary_offset) {
+        if (c.topology.type == ElementType::Tetrahedron && c.options.boundary_offset &&
+            eval.to_quality(r.quality) < c.offset_below) {
             // Then along the normal, within the guard's band: flat boundary
             // tets improve only if a vertex may leave the surface a little.
             NormalLineSpace line;
@@ -380,6 +384,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         for (int j = 0; j < c.topology.nodes; ++j)
             changeable[e] |= movable[c.topology.elements[e * static_cast<std::size_t>(c.topology.nodes) + j]];
     double last_min = movable_min(q, changeable);
+    if (options.focus > 0) c.offset_below = last_min + options.focus;
     double last_mean = min_mean(q).second;
     // active[v]: v or a vertex of its one-ring moved since v was last optimised.
     std::vector<std::atomic<std::uint8_t>> active(mesh.points.size());
@@ -484,6 +489,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
                 for (std::size_t v : touched) refresh(v), touched_flag[v] = 0;
             }
             focus_below = changeable_min + options.focus;
+            c.offset_below = focus_below;
         }
         for (std::int32_t e : dirty_list) dirty[static_cast<std::size_t>(e)] = 0;
         rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sweep_start).count();
