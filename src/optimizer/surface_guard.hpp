@@ -29,11 +29,26 @@ public:
     SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance, double cap)
         : points_(points), triangles_(std::move(triangles)), tolerance_(tolerance) {
         faces_ = vertex_faces(triangles_, points_.size());
-        spheres_.resize(triangles_.size() / 3);
-        for (std::size_t f = 0; f < spheres_.size(); ++f) {
+        shapes_.resize(triangles_.size() / 3);
+        for (std::size_t f = 0; f < shapes_.size(); ++f) {
             const Vec3 &a = points_[triangles_[3 * f]], &b = points_[triangles_[3 * f + 1]], &c = points_[triangles_[3 * f + 2]];
-            const Vec3 centre = (1.0 / 3.0) * (a + b + c);
-            spheres_[f] = {centre, std::max({norm(a - centre), norm(b - centre), norm(c - centre)})};
+            FaceShape& shape = shapes_[f];
+            shape.centre = (1.0 / 3.0) * (a + b + c);
+            shape.radius = std::max({norm(a - shape.centre), norm(b - shape.centre), norm(c - shape.centre)});
+            const Vec3 n = cross(b - a, c - a);
+            const double area2 = norm(n);
+            // Needles and points have no reliable plane: they take the exact distance.
+            shape.flat = area2 > 1e-12 * std::max({norm2(b - a), norm2(c - b), norm2(a - c)});
+            if (!shape.flat) continue;
+            shape.normal = (1.0 / area2) * n;
+            // Inward normals of the edges: a point is over the face when it is on their inner side.
+            const Vec3* corner[3] = {&a, &b, &c};
+            for (int i = 0; i < 3; ++i) {
+                const Vec3& p0 = *corner[i];
+                const Vec3& p1 = *corner[(i + 1) % 3];
+                shape.edge_normal[static_cast<std::size_t>(i)] = cross(shape.normal, p1 - p0);
+                shape.edge_offset[static_cast<std::size_t>(i)] = dot(shape.edge_normal[static_cast<std::size_t>(i)], p0);
+            }
         }
         limit2_.assign(points_.size(), 0.0);
         for (std::size_t v = 0; v < points_.size(); ++v) {
@@ -187,11 +202,19 @@ private:
         }
     }
 
-    // Within `limit` of input face f; most faces of a two-ring are ruled out by their bounding sphere.
+    // Within `limit` of input face f. Most faces of a two-ring are ruled out by
+    // their bounding sphere or their plane; a point over the face is as far as
+    // its plane; only points beside it need the full point-triangle distance.
     bool near_face(std::int32_t f, const Vec3& x, double limit, double limit2) const {
-        const Sphere& s = spheres_[static_cast<std::size_t>(f)];
+        const FaceShape& s = shapes_[static_cast<std::size_t>(f)];
         const double reach = s.radius + limit;
         if (norm2(x - s.centre) > reach * reach) return false;
+        if (s.flat) {
+            if (std::abs(dot(x - s.centre, s.normal)) > limit) return false;
+            if (dot(s.edge_normal[0], x) >= s.edge_offset[0] && dot(s.edge_normal[1], x) >= s.edge_offset[1] &&
+                dot(s.edge_normal[2], x) >= s.edge_offset[2])
+                return true;
+        }
         const std::size_t i = 3 * static_cast<std::size_t>(f);
         return point_triangle_distance2(x, points_[triangles_[i]], points_[triangles_[i + 1]], points_[triangles_[i + 2]]) <= limit2;
     }
@@ -215,11 +238,15 @@ private:
     Csr faces_;
     Csr two_ring_;
     std::vector<double> limit2_;
-    struct Sphere {
-        Vec3 centre;
-        double radius;
+    struct FaceShape {
+        Vec3 centre{};                 ///< of a bounding sphere (the centroid) ...
+        double radius = 0;             ///< ... and its radius
+        bool flat = false;             ///< non-degenerate: the plane tests below apply
+        Vec3 normal{};                 ///< unit normal
+        std::array<Vec3, 3> edge_normal{};  ///< normal x edge, pointing into the face
+        std::array<double, 3> edge_offset{};
     };
-    std::vector<Sphere> spheres_;  ///< per input face: a bounding sphere
+    std::vector<FaceShape> shapes_;  ///< per input face
 };
 
 }  // namespace dmo
