@@ -34,36 +34,6 @@ int for_vertex_chunks(std::size_t vertex_count, Work&& work) {
     return chunks;
 }
 
-Csr neighbors(const Topology& t, std::size_t vertex_count) {
-    const int max_chunks = std::max(1, omp_get_max_threads());
-    std::vector<std::vector<std::int32_t>> items(static_cast<std::size_t>(max_chunks));
-    std::vector<std::int32_t> count(vertex_count, 0);
-    const int chunks = for_vertex_chunks(vertex_count, [&](std::size_t begin, std::size_t end, int chunk) {
-        std::vector<std::int32_t>& out = items[static_cast<std::size_t>(chunk)];
-        std::vector<std::int32_t> seen(vertex_count, -1);  // seen[w] == v: w already listed for v
-        for (std::size_t v = begin; v < end; ++v) {
-            const auto vi = static_cast<std::int32_t>(v);
-            const std::size_t first = out.size();
-            for (std::int32_t e : t.vertex_elements.row(v))
-                for (int j = 0; j < t.nodes; ++j) {
-                    const std::int32_t w = t.elements[static_cast<std::size_t>(e) * t.nodes + j];
-                    if (w != vi && seen[w] != vi) {
-                        seen[w] = vi;
-                        out.push_back(w);
-                    }
-                }
-            std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-            count[v] = static_cast<std::int32_t>(out.size() - first);
-        }
-    });
-    Csr csr;
-    csr.offsets.assign(vertex_count + 1, 0);
-    for (std::size_t v = 0; v < vertex_count; ++v) csr.offsets[v + 1] = csr.offsets[v] + count[v];
-    csr.items.reserve(static_cast<std::size_t>(csr.offsets[vertex_count]));
-    for (int c = 0; c < chunks; ++c) csr.items.insert(csr.items.end(), items[static_cast<std::size_t>(c)].begin(), items[static_cast<std::size_t>(c)].end());
-    return csr;
-}
-
 // Facets of one element, each oriented so that it faces outward for a
 // positively oriented element.
 int element_facets(ElementType type, const std::int32_t* e, std::array<std::array<std::int32_t, 3>, 4>& out) {
@@ -94,15 +64,15 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     t.nodes = nodes_per_element(type);
     t.elements = std::move(elements);
     t.vertex_elements = invert(t.elements, t.nodes, vertex_count);
-    t.vertex_neighbors = neighbors(t, vertex_count);
     t.on_boundary.assign(vertex_count, 0);
     t.non_manifold.assign(vertex_count, 0);
 
-    // Group facets by their vertex set; groups of 1 are boundary, > 2
-    // non-manifold. Each facet is visited once, from its smallest vertex v,
-    // through v's elements, and matched within v's small list by a 64-bit key
-    // of its other vertices: no mesh-sized temporaries, and the same order as
-    // one global sort of the sorted vertex triples.
+    // One pass over each vertex's elements finds its neighbours (sorted) and
+    // its facets. Facets are grouped by their vertex set; groups of 1 are
+    // boundary, > 2 non-manifold. Each facet is visited once, from its smallest
+    // vertex v, and matched within v's small list by a 64-bit key of its other
+    // vertices: no mesh-sized temporaries, and the same order as one global
+    // sort of the sorted vertex triples.
     const int facet_nodes = type == ElementType::Tetrahedron ? 3 : 2;
     struct Entry {
         std::uint64_t key;  ///< the facet's other vertices (sorted)
@@ -111,20 +81,31 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
         bool operator<(const Entry& o) const { return key < o.key; }
     };
     struct Found {
+        std::vector<std::int32_t> neighbors;     ///< the chunk's neighbour lists, concatenated
         std::vector<std::int32_t> boundary;      ///< oriented boundary facets
         std::vector<std::int32_t> non_manifold;  ///< vertices of facets shared by more than two elements
         std::size_t non_manifold_facets = 0;
     };
     std::vector<Found> found(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
+    std::vector<std::int32_t> neighbor_count(vertex_count, 0);
     const int chunks = for_vertex_chunks(vertex_count, [&](std::size_t begin, std::size_t end, int chunk) {
         Found& out = found[static_cast<std::size_t>(chunk)];
         std::array<std::array<std::int32_t, 3>, 4> local{};
         std::vector<Entry> bucket;
+        std::vector<std::int32_t> seen(vertex_count, -1);  // seen[w] == v: w already listed for v
         for (std::size_t v = begin; v < end; ++v) {
             const auto vi = static_cast<std::int32_t>(v);
             bucket.clear();
+            const std::size_t first = out.neighbors.size();
             for (std::int32_t e : t.vertex_elements.row(v)) {
                 const std::int32_t* el = &t.elements[static_cast<std::size_t>(e) * t.nodes];
+                for (int j = 0; j < t.nodes; ++j) {
+                    const std::int32_t w = el[j];
+                    if (w != vi && seen[static_cast<std::size_t>(w)] != vi) {
+                        seen[static_cast<std::size_t>(w)] = vi;
+                        out.neighbors.push_back(w);
+                    }
+                }
                 if (type == ElementType::Tetrahedron) {
                     // Facet f leaves out vertex f; v lists those of its facets where it
                     // is the smallest: all three when it is the element's smallest
@@ -156,6 +137,8 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
                     bucket.push_back({key, static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
                 }
             }
+            std::sort(out.neighbors.begin() + static_cast<std::ptrdiff_t>(first), out.neighbors.end());
+            neighbor_count[v] = static_cast<std::int32_t>(out.neighbors.size() - first);
             std::sort(bucket.begin(), bucket.end());
             for (std::size_t i = 0; i < bucket.size();) {
                 std::size_t j = i + 1;
@@ -172,8 +155,13 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
             }
         }
     });
+    t.vertex_neighbors.offsets.assign(vertex_count + 1, 0);
+    for (std::size_t v = 0; v < vertex_count; ++v)
+        t.vertex_neighbors.offsets[v + 1] = t.vertex_neighbors.offsets[v] + neighbor_count[v];
+    t.vertex_neighbors.items.reserve(static_cast<std::size_t>(t.vertex_neighbors.offsets[vertex_count]));
     for (int c = 0; c < chunks; ++c) {
         const Found& f = found[static_cast<std::size_t>(c)];
+        t.vertex_neighbors.items.insert(t.vertex_neighbors.items.end(), f.neighbors.begin(), f.neighbors.end());
         t.boundary_facets.insert(t.boundary_facets.end(), f.boundary.begin(), f.boundary.end());
         for (std::int32_t v : f.boundary) t.on_boundary[v] = 1;
         for (std::int32_t v : f.non_manifold) t.non_manifold[v] = 1;
