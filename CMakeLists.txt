@@ -14,6 +14,7 @@ option(DMO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DMO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DMO_MIMALLOC "Link the dmo tool with mimalloc when found (faster set-up: fewer page faults)" ON)
 option(DMO_NATIVE "Optimise for the build machine's CPU (-march=native: wider SIMD for the candidate batches)" OFF)
+option(DMO_BUILD_PYTHON "Build the Python bindings when pybind11 is found (not with DMO_SANITIZE or DMO_BUILD_FUZZ)" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -56,6 +57,31 @@ endif()
 
 if(DMO_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+# Python bindings (python/, before tests/, which tests them). The extension
+# module links the static library, which must then be position independent.
+# Sanitizer and fuzzer builds are skipped: an instrumented library cannot be
+# loaded into an uninstrumented python3.
+if(DMO_BUILD_PYTHON AND (DMO_SANITIZE OR DMO_BUILD_FUZZ))
+  message(STATUS "Python bindings skipped in sanitizer and fuzzer builds")
+elseif(DMO_BUILD_PYTHON)
+  # Build for the system interpreter (it has Debian's python3-numpy), not for
+  # one earlier on PATH; -DPython3_EXECUTABLE=... overrides. Found first, so
+  # that missing Python headers skip the bindings instead of failing the build.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set_target_properties(dmo PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 or the Python headers not found: Python bindings skipped "
+                   "(apt-get install pybind11-dev python3-dev)")
+  endif()
 endif()
 if(DMO_BUILD_TESTS)
   enable_testing()

@@ -7,4 +7,5 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends \
   g++ cmake make libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev libmimalloc-dev python3 python3-numpy python3-meshio
+  libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev libmimalloc-dev python3 python3-numpy python3-meshio \
+  pybind11-dev python3-dev

@@ -22,3 +22,11 @@ if(DMO_BUILD_APPS)
     set_tests_properties(io_meshio_cross_check PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   endif()
 endif()
+
+# Python bindings (python/): run with the interpreter the module was built for.
+if(TARGET dmo_python)
+  add_test(NAME python_bindings
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=$<TARGET_FILE_DIR:dmo_python>
+                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_bindings.py)
+  set_tests_properties(python_bindings PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()

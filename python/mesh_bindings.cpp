@@ -1,0 +1,208 @@
+// dmo.Mesh: a dmo::Mesh built from numpy arrays and read back as numpy arrays
+// (copies: the optimiser owns its point storage, Python never aliases it).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "dmo/error.hpp"
+#include "dmo/mesh.hpp"
+
+namespace dmo::python {
+
+ElementType parse_element_type(const std::string& name) {
+    for (ElementType type : {ElementType::Point, ElementType::Line, ElementType::Triangle, ElementType::Quad,
+                             ElementType::Tetrahedron})
+        if (name == element_type_name(type)) return type;
+    throw OptionError("unknown element type '" + name + "' (point, line, triangle, quad, tetrahedron)");
+}
+
+namespace {
+
+std::string shape_text(const py::array& a) {
+    std::string s = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+    return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+// Any array-like (ndarray, nested lists) as an ndarray whose dtype kind is one
+// of `kinds`; anything else (strings, objects, None) is a TypeError `message`.
+py::array numeric_array(const py::object& object, const std::string& kinds, const char* message) {
+    py::array a = py::array::ensure(object);
+    if (!a || kinds.find(a.dtype().kind()) == std::string::npos) throw py::type_error(message);
+    return a;
+}
+
+// (n, 3) or (n, 2) coordinates as 3D points (z = 0 for 2D input). Non-finite
+// values are rejected here, with the 0-based index Python users count in.
+std::vector<Vec3> to_points(const py::object& object, int& dimension) {
+    const py::array raw = numeric_array(object, "biuf", "points must be an array of numbers");
+    if (raw.ndim() != 2 || (raw.shape(1) != 2 && raw.shape(1) != 3))
+        throw InputError("points must have shape (n, 3) or (n, 2), got " + shape_text(raw));
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
+    const auto n = static_cast<std::size_t>(a.shape(0));
+    const auto cols = static_cast<std::size_t>(a.shape(1));
+    const double* data = a.data();
+    std::vector<Vec3> points(n, Vec3{0, 0, 0});
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < cols; ++j) {
+            const double c = data[i * cols + j];
+            if (!std::isfinite(c))
+                throw InputError("point " + std::to_string(i) + " has a non-finite coordinate (" + std::to_string(c) + ")");
+            points[i][j] = c;
+        }
+    dimension = static_cast<int>(cols);
+    return points;
+}
+
+// The element type of a (m, k) array: named, or implied by k where that is unambiguous.
+ElementType block_type(py::ssize_t k, const std::optional<std::string>& name) {
+    if (name) {
+        const ElementType type = parse_element_type(*name);
+        if (nodes_per_element(type) != k)
+            throw InputError(std::string("a ") + element_type_name(type) + " has " +
+                             std::to_string(nodes_per_element(type)) + " nodes, but the elements have " +
+                             std::to_string(k) + " columns");
+        return type;
+    }
+    switch (k) {
+        case 1: return ElementType::Point;
+        case 2: return ElementType::Line;
+        case 3: return ElementType::Triangle;
+        case 4: throw InputError("elements with 4 nodes are quads or tetrahedra: pass type='quad' or type='tetrahedron'");
+        default: throw InputError("elements must have 1 to 4 columns (got " + std::to_string(k) + ")");
+    }
+}
+
+// A (m, k) integer array as an element block; every index must name a point.
+ElementBlock to_block(const py::object& object, const std::optional<std::string>& type, std::size_t point_count) {
+    const py::array raw = numeric_array(object, "iu", "elements must be an array of integers");
+    if (raw.ndim() != 2) throw InputError("elements must have shape (m, k), got " + shape_text(raw));
+    ElementBlock block;
+    block.type = block_type(raw.shape(1), type);
+    // int64 first, so that indices beyond int32 are caught rather than wrapped.
+    const auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(raw);
+    const auto k = static_cast<std::size_t>(a.shape(1));
+    const std::int64_t* data = a.data();
+    block.nodes.resize(static_cast<std::size_t>(a.size()));
+    for (std::size_t i = 0; i < block.nodes.size(); ++i) {
+        const std::int64_t v = data[i];
+        if (v < 0 || v >= static_cast<std::int64_t>(point_count))
+            throw InputError(std::string(element_type_name(block.type)) + " " + std::to_string(i / k) +
+                             " refers to point " + std::to_string(v) + ", but there are " +
+                             std::to_string(point_count) + " points (indices are 0-based)");
+        block.nodes[i] = static_cast<std::int32_t>(v);
+    }
+    return block;
+}
+
+Mesh make_mesh(const py::object& points, const py::object& elements, const std::optional<std::string>& type) {
+    Mesh mesh;
+    mesh.points = to_points(points, mesh.dimension);
+    ElementBlock block = to_block(elements, type, mesh.points.size());
+    if (topological_dimension(block.type) < 2)
+        throw InputError(std::string("the elements of a mesh are triangles, quads or tetrahedra, not ") +
+                         element_type_name(block.type) + "s (add those with add_elements)");
+    if (block.type == ElementType::Tetrahedron && mesh.dimension == 2)
+        throw InputError("tetrahedra need 3D points, got (n, 2)");
+    mesh.blocks.push_back(std::move(block));
+    validate(mesh, "mesh");
+    return mesh;
+}
+
+py::array_t<double> points_array(const Mesh& mesh) {
+    py::array_t<double> out({static_cast<py::ssize_t>(mesh.points.size()), py::ssize_t{3}});
+    double* data = out.mutable_data();
+    for (const Vec3& p : mesh.points) data = std::copy(p.begin(), p.end(), data);
+    return out;
+}
+
+void set_points(Mesh& mesh, const py::object& object) {
+    int dimension = 3;
+    std::vector<Vec3> points = to_points(object, dimension);
+    if (points.size() != mesh.points.size())
+        throw InputError("the mesh has " + std::to_string(mesh.points.size()) + " points, got " +
+                         std::to_string(points.size()) + " (the connectivity is fixed)");
+    // A planar mesh stays 2D (written as x, y) unless points leave z = 0.
+    const bool leaves_plane = std::any_of(points.begin(), points.end(), [](const Vec3& p) { return p[2] != 0; });
+    if (mesh.dimension == 2 && leaves_plane) mesh.dimension = 3;
+    mesh.points = std::move(points);
+}
+
+py::array_t<std::int32_t> elements_array(const Mesh& mesh, const std::optional<std::string>& type) {
+    const ElementType t = type ? parse_element_type(*type) : mesh.primary_type();
+    const std::vector<std::int32_t> nodes = mesh.elements_of(t);
+    const auto k = static_cast<py::ssize_t>(nodes_per_element(t));
+    py::array_t<std::int32_t> out({static_cast<py::ssize_t>(nodes.size()) / k, k});
+    std::copy(nodes.begin(), nodes.end(), out.mutable_data());
+    return out;
+}
+
+void add_elements(Mesh& mesh, const py::object& elements, const std::optional<std::string>& type) {
+    ElementBlock block = to_block(elements, type, mesh.points.size());
+    if (block.type == ElementType::Tetrahedron && mesh.dimension == 2)
+        throw InputError("tetrahedra need 3D points, but the mesh is 2D");
+    if (!block.nodes.empty()) mesh.blocks.push_back(std::move(block));
+}
+
+std::vector<std::string> element_types(const Mesh& mesh) {
+    std::vector<std::string> names;
+    for (const ElementBlock& block : mesh.blocks) {
+        const std::string name = element_type_name(block.type);
+        if (block.size() > 0 && std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+    return names;
+}
+
+std::string repr(const Mesh& mesh) {
+    std::string s = "dmo.Mesh(" + std::to_string(mesh.points.size()) + " points";
+    for (const std::string& name : element_types(mesh))
+        s += ", " + std::to_string(mesh.count_of(parse_element_type(name))) + " " + name;
+    return s + ", dimension " + std::to_string(mesh.dimension) + ")";
+}
+
+}  // namespace
+
+void bind_mesh(py::module_& m) {
+    py::class_<Mesh>(m, "Mesh", R"doc(A mesh: points and element blocks, in file order.
+
+Mesh(points, elements, type=None)
+
+points: (n, 3) or (n, 2) array of floats (2D points get z = 0).
+elements: (m, k) array of 0-based point indices; k = 3 are triangles, k = 4
+quads or tetrahedra, which `type` ("quad" or "tetrahedron") must then say.
+Raises ValueError (dmo.InputError) for non-finite coordinates, indices out
+of range or wrong shapes, TypeError for non-numeric arrays.)doc")
+        .def(py::init(&make_mesh), py::arg("points"), py::arg("elements"), py::arg("type") = py::none())
+        .def_property("points", &points_array, &set_points,
+                      "Point coordinates as a new (n, 3) float64 array (a copy: assign to change them; "
+                      "the number of points is fixed).")
+        .def("elements", &elements_array, py::arg("type") = py::none(),
+             "Elements of `type` (default: the primary type) over all blocks in file order, as a new "
+             "(m, k) int32 array of 0-based point indices.")
+        .def("add_elements", &add_elements, py::arg("elements"), py::arg("type") = py::none(),
+             "Appends a block of elements, e.g. boundary triangles or feature lines of a tet mesh "
+             "(lower-dimensional elements are kept and act as constraints). k = 1 points, 2 lines, "
+             "3 triangles; k = 4 needs `type`.")
+        .def_property_readonly("primary_type", [](const Mesh& mesh) { return element_type_name(mesh.primary_type()); },
+                               "The element type the optimiser works on: 'tetrahedron', 'triangle' or 'quad'.")
+        .def_property_readonly("element_types", &element_types, "Element types present, in file order.")
+        .def_property_readonly("dimension", [](const Mesh& mesh) { return mesh.dimension; },
+                               "Ambient dimension of the mesh (2 for planar x, y data).")
+        .def_property_readonly("num_points", [](const Mesh& mesh) { return mesh.points.size(); })
+        .def_property_readonly("num_elements", [](const Mesh& mesh) { return mesh.count_of(mesh.primary_type()); },
+                               "Number of elements of the primary type.")
+        .def("copy", [](const Mesh& mesh) { return Mesh(mesh); }, "An independent copy (optimize works in place).")
+        .def("__copy__", [](const Mesh& mesh) { return Mesh(mesh); })
+        .def("__deepcopy__", [](const Mesh& mesh, const py::dict&) { return Mesh(mesh); }, py::arg("memo"))
+        .def("__repr__", &repr);
+}
+
+}  // namespace dmo::python

@@ -1,0 +1,369 @@
+#!/usr/bin/python3
+"""Tests of the `dmo` Python module (python/), standard library unittest only.
+
+Run with the module's build folder on the import path, e.g.
+    PYTHONPATH=build/ci/python python3 tests/python/test_bindings.py
+(ctest does this: the `python_bindings` test). Exit status 77: skipped
+because numpy is missing.
+"""
+import copy
+import os
+import sys
+import tempfile
+import unittest
+
+SKIP = 77
+
+try:
+    import numpy as np
+except ImportError as exc:  # pragma: no cover - depends on the machine
+    print(f"SKIP: numpy not importable ({exc})")
+    sys.exit(SKIP)
+
+import dmo
+
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data")
+
+
+# ---------------------------------------------------------------------------
+# Test meshes, built in numpy with a fixed seed (the same mesh every run).
+
+def planar_grid(n=12, jitter=0.3, seed=1):
+    """Unit square, n x n squares split into two triangles, interior points
+    moved by up to `jitter` of the spacing in x and y."""
+    h = 1.0 / n
+    i, j = np.meshgrid(np.arange(n + 1), np.arange(n + 1), indexing="ij")
+    points = np.stack([i.ravel() * h, j.ravel() * h], axis=1)
+    interior = ((i > 0) & (i < n) & (j > 0) & (j < n)).ravel()
+    rng = np.random.default_rng(seed)
+    points[interior] += rng.uniform(-jitter * h, jitter * h, size=(interior.sum(), 2))
+    idx = lambda a, b: a * (n + 1) + b  # noqa: E731
+    a, b = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+    a, b = a.ravel(), b.ravel()
+    lower = np.stack([idx(a, b), idx(a + 1, b), idx(a + 1, b + 1)], axis=1)
+    upper = np.stack([idx(a, b), idx(a + 1, b + 1), idx(a, b + 1)], axis=1)
+    return points, np.concatenate([lower, upper]), interior
+
+
+def tet_cube(n=8, jitter=0.12, seed=2):
+    """Unit cube, n^3 cubes split into 6 tetrahedra each (Freudenthal: one per
+    path along the axes from corner 000 to 111, conforming across cubes),
+    positively oriented; interior points jittered by up to `jitter` of the
+    spacing per axis. Returns points, tets and the boundary mask."""
+    h = 1.0 / n
+    g = np.stack(np.meshgrid(*[np.arange(n + 1)] * 3, indexing="ij"), axis=-1).reshape(-1, 3)
+    points = g * h
+    boundary = ((g == 0) | (g == n)).any(axis=1)
+    rng = np.random.default_rng(seed)
+    points[~boundary] += rng.uniform(-jitter * h, jitter * h, size=((~boundary).sum(), 3))
+    idx = lambda c: (c[:, 0] * (n + 1) + c[:, 1]) * (n + 1) + c[:, 2]  # noqa: E731
+    base = np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), axis=-1).reshape(-1, 3)
+    unit = np.eye(3, dtype=int)
+    tets = []
+    for perm in [(0, 1, 2), (0, 2, 1), (1, 0, 2), (1, 2, 0), (2, 0, 1), (2, 1, 0)]:
+        c1 = base + unit[perm[0]]
+        c2 = c1 + unit[perm[1]]
+        tets.append(np.stack([idx(base), idx(c1), idx(c2), idx(c2 + unit[perm[2]])], axis=1))
+    tets = np.concatenate(tets)
+    p = points[tets]
+    volume = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0])
+    tets[volume < 0] = tets[volume < 0][:, [0, 2, 1, 3]]
+    return points, tets, boundary
+
+
+def data_path(name):
+    return os.path.join(DATA, name)
+
+
+def points_3d(points):
+    return np.column_stack([points, np.zeros(len(points))]) if points.shape[1] == 2 else points
+
+
+# ---------------------------------------------------------------------------
+
+class MeshTest(unittest.TestCase):
+    def test_construct_and_read_back(self):
+        points, tris, _ = planar_grid()
+        mesh = dmo.Mesh(points, tris)
+        self.assertEqual(mesh.primary_type, "triangle")
+        self.assertEqual(mesh.dimension, 2)
+        self.assertEqual((mesh.num_points, mesh.num_elements), (len(points), len(tris)))
+        got = mesh.points
+        self.assertEqual((got.dtype, got.shape), (np.float64, (len(points), 3)))
+        self.assertTrue(np.array_equal(got, points_3d(points)))
+        elements = mesh.elements()
+        self.assertEqual((elements.dtype, elements.shape), (np.int32, tris.shape))
+        self.assertTrue(np.array_equal(elements, tris))
+        self.assertTrue(np.array_equal(mesh.elements("triangle"), tris))
+        self.assertEqual(mesh.elements("tetrahedron").shape, (0, 4))
+        self.assertIn("triangle", repr(mesh))
+
+    def test_points_are_copies_and_settable(self):
+        points, tets, _ = tet_cube(n=3)
+        mesh = dmo.Mesh(points, tets, type="tetrahedron")
+        got = mesh.points
+        got[0] = 42.0
+        self.assertTrue(np.array_equal(mesh.points, points))
+        moved = points * 2.0
+        mesh.points = moved
+        self.assertTrue(np.array_equal(mesh.points, moved))
+        twin = copy.copy(mesh)
+        twin.points = points
+        self.assertTrue(np.array_equal(mesh.points, moved))
+
+    def test_quads_and_tets_need_their_type(self):
+        points = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], dtype=float)
+        quad = dmo.Mesh(points, [[0, 1, 2, 3]], type="quad")
+        self.assertEqual(quad.primary_type, "quad")
+        with self.assertRaises(ValueError):
+            dmo.Mesh(points, [[0, 1, 2, 3]])
+        with self.assertRaises(ValueError):
+            dmo.Mesh(points, [[0, 1, 2]], type="tetrahedron")
+        with self.assertRaises(ValueError):
+            dmo.Mesh(points, [[0, 1, 2, 3]], type="hexahedron")
+
+    def test_add_elements(self):
+        points, tets, _ = tet_cube(n=2)
+        mesh = dmo.Mesh(points, tets, type="tetrahedron")
+        mesh.add_elements([[0, 1]])
+        self.assertEqual(mesh.element_types, ["tetrahedron", "line"])
+        self.assertTrue(np.array_equal(mesh.elements("line"), [[0, 1]]))
+        self.assertEqual(mesh.primary_type, "tetrahedron")
+
+    def test_bad_input_raises(self):
+        points, tris, _ = planar_grid(n=3)
+        bad = points.copy()
+        bad[5, 1] = np.nan
+        with self.assertRaises(ValueError):
+            dmo.Mesh(bad, tris)
+        with self.assertRaises(dmo.InputError):
+            dmo.Mesh(np.where(bad == bad, bad, np.inf), tris)
+        for index in (len(points), -1, 2**40):
+            out_of_range = tris.copy()
+            out_of_range[2, 1] = index
+            with self.assertRaises(ValueError, msg=f"index {index}"):
+                dmo.Mesh(points, out_of_range)
+        with self.assertRaises(ValueError):
+            dmo.Mesh(np.zeros((4, 4)), tris)
+        with self.assertRaises(ValueError):
+            dmo.Mesh(points, np.zeros((0, 3), dtype=int))
+        with self.assertRaises(TypeError):
+            dmo.Mesh(points, tris.astype(float))
+        with self.assertRaises(TypeError):
+            dmo.Mesh([["a", "b"]], tris)
+        mesh = dmo.Mesh(points, tris)
+        with self.assertRaises(ValueError):
+            mesh.points = bad
+        with self.assertRaises(ValueError):
+            mesh.points = points[:-1]
+        self.assertTrue(np.array_equal(mesh.points, points_3d(points)))
+
+
+class OptionsTest(unittest.TestCase):
+    def test_defaults_are_the_library_defaults(self):
+        o = dmo.OptimizeOptions()
+        expected = dict(metric="mean_ratio", grid=8, depth=3, initial_scale=0.5, max_recenters=4,
+                        max_iterations=100, tolerance=1e-4, stall_sweeps=3, min_improvement=0.0,
+                        focus=0.1, boundary="slide", surface_tolerance=0.05,
+                        surface_tolerance_diagonal=5e-4, boundary_tolerance=0.2,
+                        boundary_tolerance_diagonal=1e-3, boundary_offset=True, feature_angle=40.0,
+                        min_feature_edges=40, threads=0, fast_path=True, active_set=True)
+        self.assertEqual(o.to_dict(), expected)
+        self.assertIsNone(o.progress)
+
+    def test_keywords(self):
+        o = dmo.OptimizeOptions(boundary="fixed", grid=5, metric="min_angle", threads=1)
+        self.assertEqual((o.boundary, o.grid, o.metric, o.threads), ("fixed", 5, "min_angle", 1))
+        self.assertEqual(dmo.OptimizeOptions(**o.to_dict()).to_dict(), o.to_dict())
+        o.focus = 0.0
+        self.assertEqual(o.focus, 0.0)
+        self.assertIn("grid=5", repr(o))
+
+    def test_bad_names_and_values(self):
+        with self.assertRaises(TypeError):
+            dmo.OptimizeOptions(gird=8)
+        with self.assertRaises(TypeError):
+            dmo.OptimizeOptions(grid="8")
+        with self.assertRaises(ValueError):
+            dmo.OptimizeOptions(metric="nope")
+        with self.assertRaises(ValueError):
+            dmo.OptimizeOptions(boundary="loose")
+        with self.assertRaises(TypeError):
+            dmo.OptimizeOptions(progress=3)
+        points, tris, _ = planar_grid(n=4)
+        mesh = dmo.Mesh(points, tris)
+        before = mesh.points
+        with self.assertRaises(TypeError):
+            dmo.optimize(mesh, bogus=1)
+        with self.assertRaises(TypeError):
+            dmo.optimize(mesh, 42)
+        for bad in (dict(grid=1), dict(threads=-1), dict(tolerance=-1.0), dict(metric="radius_ratio_x")):
+            with self.assertRaises(ValueError, msg=str(bad)):
+                dmo.optimize(mesh, **bad)
+        with self.assertRaises(dmo.OptionError):
+            dmo.optimize(mesh, dmo.OptimizeOptions(grid=100))
+        self.assertTrue(np.array_equal(mesh.points, before))
+
+
+class OptimizeTest(unittest.TestCase):
+    def check_improves(self, mesh, **options):
+        q0 = dmo.quality(mesh)
+        report = dmo.optimize(mesh, **options)
+        q1 = dmo.quality(mesh)
+        self.assertGreaterEqual(q1.min(), q0.min())
+        self.assertEqual(report["inverted_after"], 0)
+        self.assertTrue((q1 > 0).all())
+        self.assertEqual(len(report["history"]), report["iterations"])
+        return report, q0, q1
+
+    def test_planar_triangles(self):
+        points, tris, interior = planar_grid()
+        mesh = dmo.Mesh(points, tris)
+        self.assertGreater(dmo.quality(mesh).min(), 0)
+        report, q0, q1 = self.check_improves(mesh, threads=1)
+        self.assertGreater(q1.min(), q0.min())
+        after = mesh.points
+        self.assertTrue((after[:, 2] == 0).all())
+        # Sliding boundary points stay exactly on the straight sides.
+        for axis in (0, 1):
+            for side in (0.0, 1.0):
+                on_side = points[:, axis] == side
+                self.assertTrue((after[on_side, axis] == side).all())
+        for key in ("iterations", "vertex_updates", "seconds", "setup_seconds", "setup_phases", "colors",
+                    "threads", "stop_reason", "vertices", "inverted_before", "inverted_after", "history",
+                    "warnings"):
+            self.assertIn(key, report)
+        self.assertEqual(report["threads"], 1)
+        self.assertTrue(set(report["history"][0]) >= {"sweep", "min_quality", "mean_quality", "updates", "moved"})
+        self.assertAlmostEqual(report["history"][-1]["min_quality"], q1.min(), places=12)
+
+    def test_tet_cube_fixed_boundary_is_bit_identical(self):
+        points, tets, boundary = tet_cube()
+        mesh = dmo.Mesh(points, tets, type="tetrahedron")
+        self.assertGreater(dmo.quality(mesh).min(), 0)
+        _, q0, q1 = self.check_improves(mesh, boundary="fixed")
+        self.assertGreater(q1.min(), q0.min())
+        after = mesh.points
+        self.assertTrue(np.array_equal(after[boundary], points[boundary]))
+        self.assertFalse(np.array_equal(after[~boundary], points[~boundary]))
+        self.assertTrue(np.array_equal(mesh.elements(), tets))
+
+    def test_tet_cube_sliding_boundary(self):
+        points, tets, _ = tet_cube()
+        mesh = dmo.Mesh(points, tets, type="tetrahedron")
+        options = dmo.OptimizeOptions(boundary="slide", max_iterations=20)
+        self.check_improves(mesh, **options.to_dict())
+
+    def test_threads_do_not_change_results(self):
+        points, tets, _ = tet_cube()
+        meshes = [dmo.Mesh(points, tets, type="tetrahedron"), dmo.read(data_path("cube_tet.msh")),
+                  dmo.Mesh(*planar_grid(n=30)[:2])]
+        for mesh in meshes:
+            one, two = mesh.copy(), mesh.copy()
+            r1 = dmo.optimize(one, threads=1)
+            r2 = dmo.optimize(two, {"threads": 2})
+            self.assertEqual((r1["threads"], r2["threads"]), (1, 2))
+            self.assertTrue(np.array_equal(one.points, two.points), repr(mesh))
+            self.assertEqual(r1["iterations"], r2["iterations"])
+            self.assertFalse(np.array_equal(one.points, mesh.points))
+
+    def test_progress_callback_and_its_exceptions(self):
+        points, tris, _ = planar_grid()
+        mesh = dmo.Mesh(points, tris)
+        calls = []
+        report = dmo.optimize(mesh, progress=lambda *args: calls.append(args), threads=1)
+        self.assertEqual(len(calls), report["iterations"])
+        self.assertEqual(calls[0][0], 1)
+
+        class Stop(Exception):
+            pass
+
+        def stop(sweep, min_quality, mean_quality):
+            raise Stop(sweep)
+
+        fresh = dmo.Mesh(points, tris)
+        with self.assertRaises(Stop):
+            dmo.optimize(fresh, dmo.OptimizeOptions(progress=stop))
+        self.assertTrue(np.array_equal(fresh.points, points_3d(points)))
+
+    def test_data_meshes(self):
+        for name, options in [("cube_tet.msh", {}), ("lquad_jittered.off", {}),
+                              ("hemisphere.off", {"max_iterations": 10}),
+                              ("transition4to1.off", {"metric": "min_angle"})]:
+            mesh = dmo.read(data_path(name))
+            metric = options.get("metric", "mean_ratio")
+            q0 = dmo.quality(mesh, metric)
+            report = dmo.optimize(mesh, **options)
+            q1 = dmo.quality(mesh, metric)
+            self.assertGreaterEqual(q1.min(), q0.min(), name)
+            self.assertEqual(report["inverted_after"], 0, name)
+            stats = dmo.quality_stats(mesh, metric)
+            self.assertEqual((stats["count"], stats["min"], stats["max"]), (len(q1), q1.min(), q1.max()), name)
+            self.assertEqual(stats["inverted"], int((q1 <= 0).sum()), name)
+            self.assertEqual(sum(stats["histogram"]), len(q1), name)
+
+    def test_quality_errors(self):
+        quads = dmo.read(data_path("lquad_jittered.off"))
+        self.assertEqual(quads.primary_type, "quad")
+        with self.assertRaises(ValueError):
+            dmo.quality(quads, "radius_ratio")
+        with self.assertRaises(ValueError):
+            dmo.quality(quads, "nope")
+        with self.assertRaises(ValueError):
+            dmo.quality_stats(quads, bins=0)
+
+
+class IoTest(unittest.TestCase):
+    def assert_same(self, a, b, what):
+        self.assertTrue(np.array_equal(a.points, b.points), what)
+        self.assertEqual(a.element_types, b.element_types, what)
+        for t in a.element_types:
+            self.assertTrue(np.array_equal(a.elements(t), b.elements(t)), f"{what}: {t}")
+
+    def test_round_trips(self):
+        points, tets, _ = tet_cube(n=4)
+        cube = dmo.Mesh(points, tets, type="tetrahedron")
+        grid = dmo.Mesh(*planar_grid(n=5)[:2])
+        data = dmo.read(data_path("cube_tet.msh"))
+        cases = [(cube, "a.msh", {}), (cube, "b.msh", {"binary": True}), (cube, "c.msh", {"msh_version": "2.2"}),
+                 (cube, "d.vtu", {}), (cube, "e.mesh", {}), (cube, "f.vtk", {"binary": True}),
+                 (grid, "g.off", {}), (grid, "h.ply", {"binary": True}), (data, "i.msh", {}),
+                 (data, "j.vtu", {})]
+        with tempfile.TemporaryDirectory() as tmp:
+            for mesh, name, kwargs in cases:
+                path = os.path.join(tmp, name)
+                dmo.write(mesh, path, **kwargs)
+                self.assert_same(mesh, dmo.read(path), name)
+            from pathlib import Path
+            dmo.write(grid, Path(tmp) / "k.dat", format="off")
+            self.assert_same(grid, dmo.read(Path(tmp) / "k.dat", format="off"), "format=off")
+
+    def test_io_errors(self):
+        grid = dmo.Mesh(*planar_grid(n=3)[:2])
+        with tempfile.TemporaryDirectory() as tmp:
+            with self.assertRaises(FileNotFoundError):
+                dmo.read(os.path.join(tmp, "missing.msh"))
+            with self.assertRaises(FileNotFoundError):
+                dmo.read(os.path.join(tmp, "missing.node"))
+            with self.assertRaises(IsADirectoryError):
+                dmo.read(tmp)
+            garbage = os.path.join(tmp, "garbage.off")
+            with open(garbage, "w") as f:
+                f.write("OFF\n3 1 0\n0 0 0\n1 0 0\n")
+            with self.assertRaises(dmo.InputError):
+                dmo.read(garbage)
+            with self.assertRaises(ValueError):
+                dmo.read(garbage, format="nope")
+            with self.assertRaises(OSError):
+                dmo.write(grid, os.path.join(tmp, "no", "such", "dir.off"))
+            with self.assertRaises(dmo.OutputError):
+                dmo.write(grid, os.path.join(tmp, "no", "such", "dir.off"))
+            with self.assertRaises(ValueError):
+                dmo.write(grid, os.path.join(tmp, "x.unknown"))
+            with self.assertRaises(ValueError):
+                dmo.write(grid, os.path.join(tmp, "x.msh"), msh_version="3.0")
+            self.assertEqual(sorted(os.listdir(tmp)), ["garbage.off"])  # atomic: no partial files
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
