@@ -96,35 +96,51 @@ std::int32_t SurfaceModel::face_edge(std::int32_t f, std::int32_t a, std::int32_
 }
 
 void SurfaceModel::build_edges() {
-    // One 64-bit key per face edge: (smaller vertex, larger vertex) in the high
-    // bits, then the face and the edge's place in it, so one integer sort
-    // groups the edges in vertex-pair order with their faces ascending.
-    const std::size_t faces = triangles_.size() / 3;
-    std::vector<std::pair<std::uint64_t, std::uint64_t>> recs;  // (pair, face * 4 + local)
-    recs.reserve(3 * faces);
+    // Face edges bucketed by their smaller vertex (a counting sort), each
+    // bucket sorted by (larger vertex, face, place in the face): the edges in
+    // vertex-pair order with their faces ascending, in linear time but for
+    // the small per-vertex sorts.
+    const std::size_t faces = triangles_.size() / 3, n = points_.size();
+    std::vector<std::int32_t> start(n + 1, 0);
     for (std::size_t f = 0; f < faces; ++f) {
         if (degenerate_[f]) continue;
         const std::int32_t* t = &triangles_[3 * f];
-        for (int i = 0; i < 3; ++i) {
-            const Edge e = sorted_edge(t[i], t[(i + 1) % 3]);
-            recs.emplace_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(e[0])) << 32) | static_cast<std::uint32_t>(e[1]),
-                              4 * static_cast<std::uint64_t>(f) + static_cast<std::uint64_t>(i));
+        for (int i = 0; i < 3; ++i) ++start[static_cast<std::size_t>(std::min(t[i], t[(i + 1) % 3])) + 1];
+    }
+    for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+    std::vector<std::uint64_t> recs(static_cast<std::size_t>(start[n]));  // (larger vertex, face * 4 + place)
+    {
+        std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t f = 0; f < faces; ++f) {
+            if (degenerate_[f]) continue;
+            const std::int32_t* t = &triangles_[3 * f];
+            for (int i = 0; i < 3; ++i) {
+                const Edge e = sorted_edge(t[i], t[(i + 1) % 3]);
+                recs[static_cast<std::size_t>(fill[static_cast<std::size_t>(e[0])]++)] =
+                    (static_cast<std::uint64_t>(static_cast<std::uint32_t>(e[1])) << 32) | (4 * static_cast<std::uint64_t>(f) + static_cast<std::uint64_t>(i));
+            }
         }
     }
-    std::sort(recs.begin(), recs.end());
     edges_.clear();
     edge_faces_ = Csr{};
     face_edges_.assign(3 * faces, -1);
-    for (std::size_t i = 0; i < recs.size(); ++i) {
-        if (i == 0 || recs[i].first != recs[i - 1].first) {
-            if (i > 0) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
-            edges_.push_back({static_cast<std::int32_t>(recs[i].first >> 32), static_cast<std::int32_t>(recs[i].first & 0xffffffffu)});
+    edge_faces_.items.reserve(recs.size());
+    for (std::size_t a = 0; a < n; ++a) {
+        const auto begin = recs.begin() + start[a], end = recs.begin() + start[a + 1];
+        std::sort(begin, end);
+        for (auto it = begin; it != end; ++it) {
+            const auto b = static_cast<std::int32_t>(*it >> 32);
+            if (it == begin || (*(it - 1) >> 32) != (*it >> 32)) {
+                if (!edges_.empty()) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
+                edges_.push_back({static_cast<std::int32_t>(a), b});
+            }
+            const std::uint64_t slot = *it & 0xffffffffu;
+            const auto face = static_cast<std::int32_t>(slot / 4);
+            edge_faces_.items.push_back(face);
+            face_edges_[3 * static_cast<std::size_t>(face) + slot % 4] = static_cast<std::int32_t>(edges_.size() - 1);
         }
-        const auto face = static_cast<std::int32_t>(recs[i].second / 4);
-        edge_faces_.items.push_back(face);
-        face_edges_[3 * static_cast<std::size_t>(face) + recs[i].second % 4] = static_cast<std::int32_t>(edges_.size() - 1);
     }
-    if (!recs.empty()) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
+    if (!edges_.empty()) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
 }
 
 // Breadth-first propagation of orientation over manifold edges, per connected
