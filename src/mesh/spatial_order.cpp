@@ -71,20 +71,24 @@ Mesh renumbered(const Mesh& mesh, const std::vector<std::int32_t>& order) {
         }
         // Elements by their smallest new vertex: incident elements of nearby
         // vertices are then near each other too.
+        // A counting sort on that vertex keeps equal keys in input order.
         const std::size_t k = static_cast<std::size_t>(nodes_per_element(b.type)), m = b.size();
-        std::vector<std::pair<std::int32_t, std::uint32_t>> keyed(m);
-        for (std::size_t e = 0; e < m; ++e)
-            keyed[e] = {*std::min_element(nb.nodes.begin() + static_cast<std::ptrdiff_t>(e * k),
-                                          nb.nodes.begin() + static_cast<std::ptrdiff_t>((e + 1) * k)),
-                        static_cast<std::uint32_t>(e)};
-        std::sort(keyed.begin(), keyed.end());
+        std::vector<std::int32_t> key(m), start(order.size() + 1, 0);
+        for (std::size_t e = 0; e < m; ++e) {
+            key[e] = *std::min_element(nb.nodes.begin() + static_cast<std::ptrdiff_t>(e * k),
+                                       nb.nodes.begin() + static_cast<std::ptrdiff_t>((e + 1) * k));
+            ++start[static_cast<std::size_t>(key[e]) + 1];
+        }
+        for (std::size_t v = 0; v < order.size(); ++v) start[v + 1] += start[v];
+        std::vector<std::uint32_t> by_key(m);
+        for (std::size_t e = 0; e < m; ++e) by_key[static_cast<std::size_t>(start[static_cast<std::size_t>(key[e])]++)] = static_cast<std::uint32_t>(e);
         ElementBlock sorted;
         sorted.type = b.type;
         sorted.nodes.resize(nb.nodes.size());
         if (!b.ref.empty()) sorted.ref.resize(m);
         if (!b.entity.empty()) sorted.entity.resize(m);
         for (std::size_t i = 0; i < m; ++i) {
-            const std::size_t e = keyed[i].second;
+            const std::size_t e = by_key[i];
             std::copy_n(nb.nodes.begin() + static_cast<std::ptrdiff_t>(e * k), k, sorted.nodes.begin() + static_cast<std::ptrdiff_t>(i * k));
             if (!b.ref.empty()) sorted.ref[i] = b.ref[e];
             if (!b.entity.empty()) sorted.entity[i] = b.entity[e];

@@ -1,11 +1,11 @@
 #include "optimizer/vertex_roles.hpp"
 
-#include <cmath>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
-#include <set>
 #include <numbers>
+#include <vector>
 
 #include "mesh/vec.hpp"
 
@@ -29,11 +29,18 @@ void mark_constraints(const Mesh& mesh, const Topology& topology, bool planar, s
         return;
     }
     if (primary_dim == 3) {
-        std::set<std::array<std::int32_t, 3>> faces;
-        for (std::size_t i = 0; i + 2 < topology.boundary_facets.size(); i += 3) {
-            std::array<std::int32_t, 3> f{topology.boundary_facets[i], topology.boundary_facets[i + 1], topology.boundary_facets[i + 2]};
-            std::sort(f.begin(), f.end());
-            faces.insert(f);
+        // The boundary facets as sorted triples, only when stored triangles are to be looked up.
+        std::vector<std::array<std::int32_t, 3>> faces;
+        const bool stored_triangles = std::any_of(mesh.blocks.begin(), mesh.blocks.end(),
+                                                  [](const ElementBlock& b) { return b.type == ElementType::Triangle && b.size() > 0; });
+        if (stored_triangles) {
+            faces.reserve(topology.boundary_facets.size() / 3);
+            for (std::size_t i = 0; i + 2 < topology.boundary_facets.size(); i += 3) {
+                std::array<std::int32_t, 3> f{topology.boundary_facets[i], topology.boundary_facets[i + 1], topology.boundary_facets[i + 2]};
+                std::sort(f.begin(), f.end());
+                faces.push_back(f);
+            }
+            std::sort(faces.begin(), faces.end());
         }
         for (const ElementBlock& block : mesh.blocks) {
             if (block.type == ElementType::Tetrahedron) continue;
@@ -44,7 +51,7 @@ void mark_constraints(const Mesh& mesh, const Topology& topology, bool planar, s
                 if (block.type == ElementType::Triangle) {
                     std::array<std::int32_t, 3> f{nodes[0], nodes[1], nodes[2]};
                     std::sort(f.begin(), f.end());
-                    on_boundary = faces.count(f) > 0;
+                    on_boundary = std::binary_search(faces.begin(), faces.end(), f);
                 } else if (block.type == ElementType::Line) {
                     on_boundary = topology.on_boundary[nodes[0]] && topology.on_boundary[nodes[1]];
                 }
