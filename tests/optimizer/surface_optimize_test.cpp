@@ -154,7 +154,8 @@ TEST(SurfaceOptimize, SlidingTetBoundaryBeatsFixedAndKeepsTheCube) {
 }
 
 TEST(SurfaceOptimize, IdenticalForOneAndTwoThreads) {
-    Mesh a = test::jittered_icosphere(4, 0.3);
+    // 10 242 vertices: the surface model's parallel construction steps run too.
+    Mesh a = test::jittered_icosphere(5, 0.3);
     Mesh b = a;
     OptimizeOptions o;
     o.max_iterations = 3;

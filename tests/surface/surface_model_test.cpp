@@ -643,19 +643,23 @@ TEST(SurfaceModel, ConstQueriesAreThreadSafeAndDeterministic) {
 }
 
 TEST(SurfaceModel, ConstructionDoesNotDependOnThreadCount) {
-    Surface s = test::icosphere(4);
+    // Level 5 (10 242 vertices): large enough for the parallel sector and blend-set steps.
+    Surface s = test::icosphere(5);
     test::jitter_on_sphere(s, 0.25, 0.075);
     SurfaceModelOptions one, three;
     one.threads = 1;
     three.threads = 3;
+    one.feature_angle = three.feature_angle = 20;  // some creases on the jittered sphere: sectors
     const SurfaceModel a = model_of(s, one), b = model_of(s, three);
+    EXPECT_GT(a.counts().feature_edges, 0u);
+    EXPECT_EQ(a.feature_edges(), b.feature_edges());
     for (std::int32_t k = 0; k < static_cast<std::int32_t>(a.vertex_count()); ++k) {
+        ASSERT_EQ(a.kind(k), b.kind(k));
         EXPECT_EQ(a.frame(k).normal, b.frame(k).normal);
         EXPECT_EQ(a.surface_point(k, 0.02, -0.01), b.surface_point(k, 0.02, -0.01));
         EXPECT_EQ(a.nearest_original({0.3, 0.3, 0.9}, k), b.nearest_original({0.3, 0.3, 0.9}, k));
     }
 }
-
 
 // A features-only model finished by complete() is the model built in one go,
 // with the same feature edges (given as user edges at angle 180, the way the
