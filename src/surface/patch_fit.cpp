@@ -44,6 +44,22 @@ double condition_of(const Eigen::Matrix<double, N, N>& m) {
     return hi > 0 ? std::max(lo, 0.0) / hi : 0.0;
 }
 
+// Whether lambda_min / lambda_max of the symmetric positive semi-definite m is
+// at least `limit`. Usually decided without the eigenvalues: lambda_max <=
+// trace(m) and 1 / lambda_min <= trace(m^-1), so 1 / (trace(m) trace(m^-1))
+// is a lower bound of the ratio (at most N^2 times too small); only when that
+// bound falls below the limit are the eigenvalues computed.
+template <int N>
+bool well_conditioned(const Eigen::Matrix<double, N, N>& m, const Eigen::LDLT<Eigen::Matrix<double, N, N>>& ldlt,
+                      double trace, double limit) {
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
+        const Eigen::Matrix<double, N, N> inverse = ldlt.solve(Eigen::Matrix<double, N, N>::Identity());
+        const double inverse_trace = inverse.trace();
+        if (std::isfinite(inverse_trace) && inverse_trace > 0 && 1.0 / (trace * inverse_trace) >= limit) return true;
+    }
+    return condition_of<N>(m) >= limit;
+}
+
 }  // namespace
 
 QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSample> samples) {
@@ -84,8 +100,11 @@ Vec3 jet_normal(const Frame& frame, double h, std::span<const FitSample> samples
         m.noalias() += s.weight * row * row.transpose();
         r.noalias() += s.weight * l[2] * row;
     }
-    if (!(m.trace() > 0) || condition_of<5>(m) < 1e-6) return frame.normal;
-    const Eigen::Matrix<double, 5, 1> x = m.ldlt().solve(r);
+    const double trace = m.trace();
+    if (!(trace > 0)) return frame.normal;
+    const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt = m.ldlt();
+    if (!well_conditioned(m, ldlt, trace, 1e-6)) return frame.normal;
+    const Eigen::Matrix<double, 5, 1> x = ldlt.solve(r);
     const double d = x(0), e = x(1);  // dw/du, dw/dv (scale-free)
     if (!std::isfinite(d) || !std::isfinite(e) || d * d + e * e > 1.0) return frame.normal;
     return normalized(frame.normal - d * frame.t1 - e * frame.t2);
