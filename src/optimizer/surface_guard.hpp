@@ -74,7 +74,9 @@ public:
     struct Fan {
         std::int32_t vertex = -1;
         std::vector<std::array<Vec3, 2>> corners;  ///< per face of the vertex: the other two corners
+        std::vector<std::int32_t> face_ids;        ///< those faces
         std::vector<Vec3> neighbors;               ///< current positions of the distinct neighbours
+        std::vector<std::int32_t> neighbor_ids;    ///< their indices
         struct Watch {
             Vec3 input;                            ///< the input position of the watched vertex
             double limit2 = 0;
@@ -88,7 +90,9 @@ public:
     void prepare(std::int32_t v, const std::vector<Vec3>& current, Fan& fan) const {
         fan.vertex = v;
         fan.corners.clear();
+        fan.face_ids.clear();
         fan.neighbors.clear();
+        fan.neighbor_ids.clear();
         fan.watches.clear();
         fan.watch_faces.clear();
         const auto faces = faces_.row(static_cast<std::size_t>(v));
@@ -100,8 +104,10 @@ public:
             while (triangles_[i + slot] != v) ++slot;
             const std::int32_t a = triangles_[i + (slot + 1) % 3], b = triangles_[i + (slot + 2) % 3];
             fan.corners.push_back({current[a], current[b]});
+            fan.face_ids.push_back(f);
             for (std::int32_t w : {a, b})
-                if (std::find(ids.begin(), ids.end(), w) == ids.end()) ids.push_back(w), fan.neighbors.push_back(current[w]);
+                if (std::find(ids.begin(), ids.end(), w) == ids.end())
+                    ids.push_back(w), fan.neighbors.push_back(current[w]), fan.neighbor_ids.push_back(w);
         }
         // The other direction of the distance: an input vertex w (v itself or a
         // neighbour) that lies within its tolerance of the current triangles
@@ -149,10 +155,25 @@ public:
     bool admissible(std::int32_t k, const Fan& fan, const Vec3& x) const {
         std::size_t hint = 0;  // the face that took the last point is tried first for the next
         if (!near(k, x, hint)) return false;
-        for (const Vec3& a : fan.neighbors)
-            if (!near(k, 0.5 * (x + a), hint)) return false;
-        for (const auto& [a, b] : fan.corners)
-            if (!near(k, (1.0 / 3.0) * (x + a + b), hint)) return false;
+        // An edge midpoint usually lies by the input edge between the vertex and
+        // that neighbour (when k is the vertex itself, the edge is one of k's):
+        // near that segment is near one of its faces.
+        const bool own = k == fan.vertex;
+        const double limit2 = limit2_[static_cast<std::size_t>(k)];
+        for (std::size_t i = 0; i < fan.neighbors.size(); ++i) {
+            const Vec3 mid = 0.5 * (x + fan.neighbors[i]);
+            if (own && segment_distance2(mid, points_[static_cast<std::size_t>(k)],
+                                         points_[static_cast<std::size_t>(fan.neighbor_ids[i])]) <= limit2)
+                continue;
+            if (!near(k, mid, hint)) return false;
+        }
+        // A centroid usually lies over the input face it replaces (when k is the vertex itself).
+        const double limit = std::sqrt(limit2);
+        for (std::size_t j = 0; j < fan.corners.size(); ++j) {
+            const Vec3 centroid = (1.0 / 3.0) * (x + fan.corners[j][0] + fan.corners[j][1]);
+            if (own && near_face(fan.face_ids[j], centroid, limit, limit2)) continue;
+            if (!near(k, centroid, hint)) return false;
+        }
         for (const Fan::Watch& w : fan.watches) {
             bool covered = false;
             for (std::int32_t j = w.begin; j < w.end && !covered; ++j) {
@@ -217,6 +238,13 @@ private:
         }
         const std::size_t i = 3 * static_cast<std::size_t>(f);
         return point_triangle_distance2(x, points_[triangles_[i]], points_[triangles_[i + 1]], points_[triangles_[i + 2]]) <= limit2;
+    }
+
+    static double segment_distance2(const Vec3& x, const Vec3& a, const Vec3& b) {
+        const Vec3 ab = b - a, ax = x - a;
+        const double len2 = norm2(ab);
+        const double t = len2 > 0 ? std::clamp(dot(ax, ab) / len2, 0.0, 1.0) : 0.0;
+        return norm2(ax - t * ab);
     }
 
     // Faces of each vertex, ascending (degenerate ones too: they bound the distance like any other).
