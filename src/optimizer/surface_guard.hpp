@@ -121,24 +121,27 @@ public:
         const auto watch = [&](std::int32_t w) {
             const Vec3& p = points_[static_cast<std::size_t>(w)];
             const double limit2 = limit2_[static_cast<std::size_t>(w)];
-            double fixed = std::numeric_limits<double>::infinity();  // faces of w without v
+            // Covered by a face of w without v, whatever v does? (w's own current
+            // position, a corner of each such face, answers first.)
+            bool without_v = false;
             for (std::int32_t f : faces_.row(static_cast<std::size_t>(w))) {
                 const std::size_t i = 3 * static_cast<std::size_t>(f);
                 if (triangles_[i] == v || triangles_[i + 1] == v || triangles_[i + 2] == v) continue;
-                fixed = std::min(fixed, point_triangle_distance2(p, current[triangles_[i]], current[triangles_[i + 1]],
-                                                                 current[triangles_[i + 2]]));
+                if (!without_v && norm2(p - current[static_cast<std::size_t>(w)]) <= limit2) return;
+                without_v = true;
+                if (point_triangle_distance2(p, current[triangles_[i]], current[triangles_[i + 1]], current[triangles_[i + 2]]) <= limit2)
+                    return;
             }
-            if (fixed <= limit2) return;  // covered whatever v does
             Fan::Watch entry{p, limit2, static_cast<std::int32_t>(fan.watch_faces.size()), 0};
-            double now = fixed;
+            bool now = false;  // covered by v's faces now
             for (std::size_t j = 0; j < faces.size(); ++j) {
                 const auto& [a, b] = fan.corners[j];
                 const std::size_t i = 3 * static_cast<std::size_t>(faces[j]);
                 if (w != v && triangles_[i] != w && triangles_[i + 1] != w && triangles_[i + 2] != w) continue;
                 fan.watch_faces.push_back(static_cast<std::int32_t>(j));
-                now = std::min(now, point_triangle_distance2(p, here, a, b));
+                now = now || point_triangle_distance2(p, here, a, b) <= limit2;
             }
-            if (now > limit2) {  // not covered now: left to other faces
+            if (!now) {  // not covered now: left to other faces
                 fan.watch_faces.resize(static_cast<std::size_t>(entry.begin));
                 return;
             }
