@@ -69,18 +69,26 @@ inline int argmax(const std::vector<double>& q, int count) {
 /// K successive argmax() calls.
 template <int K>
 int best_few(const std::vector<double>& q, int count, std::array<std::pair<double, int>, K>& out) {
+    // Local arrays (no aliasing with q: the K-th value stays in a register).
+    std::array<double, K> value{};
+    std::array<int, K> index{};
     int found = 0;
+    double worst = -std::numeric_limits<double>::infinity();  // the K-th value once K are found
+    const double* data = q.data();
     for (int idx = 0; idx < count; ++idx) {
-        const double v = q[static_cast<std::size_t>(idx)];
-        if (v == -std::numeric_limits<double>::infinity()) continue;
-        if (found == K && !(v > out[K - 1].first)) continue;
+        const double v = data[idx];
+        if (!(v > worst) && (found == K || v == -std::numeric_limits<double>::infinity())) continue;
         int at = found < K ? found++ : K - 1;
-        while (at > 0 && v > out[static_cast<std::size_t>(at - 1)].first) {  // strict: an equal earlier index stays ahead
-            out[static_cast<std::size_t>(at)] = out[static_cast<std::size_t>(at - 1)];
+        while (at > 0 && v > value[static_cast<std::size_t>(at - 1)]) {  // strict: an equal earlier index stays ahead
+            value[static_cast<std::size_t>(at)] = value[static_cast<std::size_t>(at - 1)];
+            index[static_cast<std::size_t>(at)] = index[static_cast<std::size_t>(at - 1)];
             --at;
         }
-        out[static_cast<std::size_t>(at)] = {v, idx};
+        value[static_cast<std::size_t>(at)] = v;
+        index[static_cast<std::size_t>(at)] = idx;
+        if (found == K) worst = value[K - 1];
     }
+    for (int r = 0; r < found; ++r) out[static_cast<std::size_t>(r)] = {value[static_cast<std::size_t>(r)], index[static_cast<std::size_t>(r)]};
     return found;
 }
 
