@@ -24,8 +24,14 @@ void use_large_pages(char** argv) {
     // process starts, before main; so the tool restarts itself once with the
     // option set. A user's own MIMALLOC_LARGE_OS_PAGES (0 turns it off) is kept.
     if (std::getenv("MIMALLOC_LARGE_OS_PAGES") != nullptr) return;
+    // The executable's own path (not argv[0], which need not name a file).
+    char path[4096];
+    const ssize_t length = readlink("/proc/self/exe", path, sizeof path - 1);
+    if (length <= 0) return;
+    path[length] = '\0';
     if (setenv("MIMALLOC_LARGE_OS_PAGES", "1", 0) != 0) return;
-    execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
+    execv(path, argv);  // returns only on failure: go on as we are
+    unsetenv("MIMALLOC_LARGE_OS_PAGES");
 #else
     (void)argv;
 #endif

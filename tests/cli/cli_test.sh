@@ -72,6 +72,20 @@ for mesh in transition4to1.off lquad_jittered.off cube_tet.msh; do
     cmp -s "$T/t1.$ext" "$T/t2.$ext" && echo "ok   identical-$mesh" || { echo "FAIL identical-$mesh"; fails=$((fails + 1)); }
 done
 
+# The allocator's pages (the tool restarts itself with 2 MiB pages unless the
+# variable is set) change nothing in the result.
+allocator() { python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['memory']['allocator'])" "$1"; }
+check pages-default 0 env -u MIMALLOC_LARGE_OS_PAGES "$DMO" optimize "$DATA/cube_tet.msh" -o "$T/p1.msh" --iterations 4 -q --report "$T/p1.json"
+check pages-small 0 env MIMALLOC_LARGE_OS_PAGES=0 "$DMO" optimize "$DATA/cube_tet.msh" -o "$T/p0.msh" --iterations 4 -q --report "$T/p0.json"
+cmp -s "$T/p1.msh" "$T/p0.msh" && echo "ok   identical-pages" || { echo "FAIL identical-pages"; fails=$((fails + 1)); }
+if command -v python3 >/dev/null; then
+    a1=$(allocator "$T/p1.json"); a0=$(allocator "$T/p0.json")
+    case "$a1/$a0" in
+        "mimalloc (large OS pages)/mimalloc" | "system malloc/system malloc") echo "ok   allocator ($a1)" ;;
+        *) echo "FAIL allocator: '$a1' by default, '$a0' with MIMALLOC_LARGE_OS_PAGES=0"; fails=$((fails + 1)) ;;
+    esac
+fi
+
 check quality-json 0 "$DMO" quality "$DATA/cube_tet.msh" --json --worst 3
 check convert 0 "$DMO" convert "$DATA/cube_tet.msh" "$T/c.mesh"
 
