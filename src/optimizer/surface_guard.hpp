@@ -96,8 +96,7 @@ public:
         fan.watches.clear();
         fan.watch_faces.clear();
         const auto faces = faces_.row(static_cast<std::size_t>(v));
-        thread_local std::vector<std::int32_t> ids;  // distinct neighbours (fans are small: linear search)
-        ids.clear();
+        std::vector<std::int32_t>& ids = fan.neighbor_ids;  // distinct (fans are small: linear search)
         for (std::int32_t f : faces) {
             const std::size_t i = 3 * static_cast<std::size_t>(f);
             int slot = 0;
@@ -106,8 +105,7 @@ public:
             fan.corners.push_back({current[a], current[b]});
             fan.face_ids.push_back(f);
             for (std::int32_t w : {a, b})
-                if (std::find(ids.begin(), ids.end(), w) == ids.end())
-                    ids.push_back(w), fan.neighbors.push_back(current[w]), fan.neighbor_ids.push_back(w);
+                if (std::find(ids.begin(), ids.end(), w) == ids.end()) ids.push_back(w), fan.neighbors.push_back(current[w]);
         }
         // The other direction of the distance: an input vertex w (v itself or a
         // neighbour) that lies within its tolerance of the current triangles
