@@ -155,13 +155,14 @@ int run_optimize(const OptimizeArgs& a) {
     if (!a.surface.empty()) o.surface = std::make_shared<dmo::GivenSurface>(dmo::GivenSurface::parse(a.surface));
     o.progress = progress_line(!a.quiet);
 
-    const std::vector<double> q_before = dmo::element_qualities(mesh, frame, o.metric);
+    // The input's summary only (the per-element values are not kept through the optimisation).
+    const dmo::QualityStats before = dmo::summarize(dmo::element_qualities(mesh, frame, o.metric), a.histogram);
     const std::vector<dmo::Vec3> input_points = mesh.points;  // for the geometry report (not a whole copy)
     const dmo::OptimizeReport r = dmo::optimize(mesh, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (o.progress) std::fprintf(stderr, "\n");
     const std::vector<double> q_after = dmo::element_qualities(mesh, frame, o.metric);
-    const dmo::QualityStats before = dmo::summarize(q_before, a.histogram), after = dmo::summarize(q_after, a.histogram);
+    const dmo::QualityStats after = dmo::summarize(q_after, a.histogram);
 
     const dmo::GeometryChange geometry = dmo::compare_geometry(input_points, mesh);
     dmo::WriteOptions w = wopt;
@@ -175,7 +176,7 @@ int run_optimize(const OptimizeArgs& a) {
         fmt::print("{}: {} vertices ({} interior, {} on the boundary curve, {} on the surface, {} on feature curves, "
                    "{} corners, {} fixed), {} {} elements\n",
                    a.io.input, mesh.points.size(), vc.interior, vc.boundary_sliding, vc.surface, vc.feature, vc.corners,
-                   vc.fixed + vc.user_fixed + vc.non_manifold, q_before.size(), dmo::element_type_name(frame.type));
+                   vc.fixed + vc.user_fixed + vc.non_manifold, q_after.size(), dmo::element_type_name(frame.type));
         fmt::print("metric: {}\n", dmo::metric_definition(o.metric));
         print_stats("before", before, 0);
         print_stats("after", after, 0);
