@@ -41,7 +41,14 @@ public:
     /// Nearest member `i` with keep(i) true.
     template <class Keep>
     Hit nearest(const Vec3& x, Keep&& keep) const {
+        return nearest(x, keep, std::numeric_limits<double>::infinity());
+    }
+    /// Nearest member with keep(i) true at squared distance below `bound2`;
+    /// {-1, bound2} when there is none (a bound prunes most of the tree).
+    template <class Keep>
+    Hit nearest(const Vec3& x, Keep&& keep, double bound2) const {
         Hit best;
+        best.dist2 = bound2;
         if (nodes_.empty()) return best;
         std::array<std::int32_t, 128> stack{};
         int top = 0;

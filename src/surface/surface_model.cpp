@@ -342,7 +342,8 @@ void SurfaceModel::build_search(int threads) {
         else class_tree_.emplace_back(points_, std::move(m));
     }
 
-    // Certified radius: half the distance to the nearest member outside {v} and its one-ring.
+    // Certified radius: half the distance to the nearest member outside {v} and its one-ring
+    // (or half a lower bound of it: any lower bound certifies).
     class_radius2_.assign(n, 0.0);
     all_radius2_.assign(n, 0.0);
     const auto count = static_cast<std::int64_t>(n);
@@ -352,11 +353,15 @@ void SurfaceModel::build_search(int threads) {
         if (!on_surface(v)) continue;
         const auto vi = static_cast<std::int32_t>(v);
         auto outside = [&](std::int32_t i) { return i != vi && !is_neighbor(vi, i); };
-        const KdTree::Hit any = all_tree_.nearest(points_[v], outside);
+        // Searched only as far as a walk is ever trusted (kFarHint one-ring
+        // extents): a radius capped there still certifies every walk that
+        // needs it, and the bound prunes most of the tree.
+        const double cap = kFarHint * (reach_[v] + scale_[v]), cap2 = cap * cap;
+        const KdTree::Hit any = all_tree_.nearest(points_[v], outside, cap2);
         // The nearest outside vertex overall, when in v's class, is also the nearest of the class.
         const bool same = any.index >= 0 && class_[static_cast<std::size_t>(any.index)] == class_[v];
-        const KdTree::Hit own = same ? any : class_tree_[static_cast<std::size_t>(class_[v])].nearest(points_[v], outside);
-        class_radius2_[v] = 0.25 * own.dist2;  // infinity when nothing is outside
+        const KdTree::Hit own = same ? any : class_tree_[static_cast<std::size_t>(class_[v])].nearest(points_[v], outside, cap2);
+        class_radius2_[v] = 0.25 * own.dist2;  // the cap when nothing outside is nearer
         all_radius2_[v] = 0.25 * any.dist2;
     }
 }
