@@ -23,6 +23,13 @@ constexpr double kPoorCondition = 1e-3;  // quadratic fits below this add the tw
 constexpr int kCurveSearchSegments = 32;
 constexpr double kFarHint = 4.0;  // walks start only within this many one-ring extents of the hint
 
+void validate_edges(std::size_t vertex_count, const std::vector<std::int32_t>& user_edges) {
+    if (user_edges.size() % 2 != 0) throw InputError("surface model: user feature edge list has an odd length");
+    const auto n = static_cast<std::int64_t>(vertex_count);
+    for (std::int32_t v : user_edges)
+        if (v < 0 || v >= n) throw InputError("surface model: user feature edge vertex " + std::to_string(v) + " out of range");
+}
+
 void validate_input(const std::vector<Vec3>& points, const std::vector<std::int32_t>& triangles,
                     const std::vector<std::int32_t>& user_edges) {
     if (triangles.size() % 3 != 0) throw InputError("surface model: triangle index count is not a multiple of 3");
@@ -35,9 +42,7 @@ void validate_input(const std::vector<Vec3>& points, const std::vector<std::int3
         if (triangles[i] < 0 || triangles[i] >= n)
             throw InputError("surface model: triangle " + std::to_string(i / 3) + " has vertex index " +
                              std::to_string(triangles[i]) + " out of range");
-    if (user_edges.size() % 2 != 0) throw InputError("surface model: user feature edge list has an odd length");
-    for (std::int32_t v : user_edges)
-        if (v < 0 || v >= n) throw InputError("surface model: user feature edge vertex " + std::to_string(v) + " out of range");
+    validate_edges(points.size(), user_edges);
 }
 
 double cross2(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
@@ -104,7 +109,7 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
 void SurfaceModel::complete(const SurfaceModelOptions& options, const std::vector<std::int32_t>& feature_edges,
                             const std::vector<std::int32_t>& user_corners) {
     if (finished_) throw std::logic_error("SurfaceModel::complete: the model is already complete");
-    validate_input(points_, triangles_, feature_edges);
+    validate_edges(points_.size(), feature_edges);  // points and triangles were checked by the constructor
     // Feature detection again, with these options and edges (its counts restart).
     counts_.feature_edges = counts_.boundary_edges = counts_.non_manifold_edges = counts_.seam_edges = 0;
     counts_.user_edges_ignored = 0;
