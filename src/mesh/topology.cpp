@@ -6,10 +6,11 @@
 #include <cstdint>
 #include <utility>
 
-namespace dmo {
-namespace {
+#include "parallel/vertex_chunks.hpp"
 
-Csr invert(const std::vector<std::int32_t>& elements, int nodes, std::size_t vertex_count) {
+namespace dmo {
+
+Csr vertex_incidence(const std::vector<std::int32_t>& elements, int nodes, std::size_t vertex_count) {
     Csr csr;
     csr.offsets.assign(vertex_count + 1, 0);
     for (std::int32_t v : elements) ++csr.offsets[v + 1];
@@ -21,18 +22,7 @@ Csr invert(const std::vector<std::int32_t>& elements, int nodes, std::size_t ver
     return csr;
 }
 
-// Runs work(begin, end, chunk) over contiguous vertex ranges in parallel;
-// callers concatenate the per-chunk results in chunk order, which gives the
-// same output as one serial pass for any thread count.
-template <class Work>
-int for_vertex_chunks(std::size_t vertex_count, Work&& work) {
-    const int chunks = vertex_count < 8192 ? 1 : std::max(1, omp_get_max_threads());
-#pragma omp parallel for schedule(static, 1) num_threads(chunks)
-    for (int c = 0; c < chunks; ++c)
-        work(vertex_count * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunks),
-             vertex_count * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(chunks), c);
-    return chunks;
-}
+namespace {
 
 // Facets of one element, each oriented so that it faces outward for a
 // positively oriented element.
@@ -63,7 +53,7 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     t.type = type;
     t.nodes = nodes_per_element(type);
     t.elements = std::move(elements);
-    t.vertex_elements = invert(t.elements, t.nodes, vertex_count);
+    t.vertex_elements = vertex_incidence(t.elements, t.nodes, vertex_count);
     t.on_boundary.assign(vertex_count, 0);
     t.non_manifold.assign(vertex_count, 0);
 
@@ -88,7 +78,9 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     };
     std::vector<Found> found(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
     std::vector<std::int32_t> neighbor_count(vertex_count, 0);
-    const int chunks = for_vertex_chunks(vertex_count, [&](std::size_t begin, std::size_t end, int chunk) {
+    // Small meshes in one chunk: a parallel region costs more than the work.
+    const int chunks = for_vertex_chunks(vertex_count, vertex_count < 8192 ? 1 : omp_get_max_threads(),
+                                         [&](std::size_t begin, std::size_t end, int chunk) {
         Found& out = found[static_cast<std::size_t>(chunk)];
         std::array<std::array<std::int32_t, 3>, 4> local{};
         std::vector<Entry> bucket;

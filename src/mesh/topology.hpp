@@ -38,6 +38,10 @@ struct Topology {
 /// `vertex_count` vertices.
 Topology build_topology(ElementType type, std::vector<std::int32_t> elements, std::size_t vertex_count);
 
+/// Per vertex, the elements (`nodes` vertex indices each) that contain it,
+/// ascending; an element listing a vertex twice appears twice in its row.
+Csr vertex_incidence(const std::vector<std::int32_t>& elements, int nodes, std::size_t vertex_count);
+
 /// The surface as triangles: the boundary facets of tets, the triangles of a
 /// triangle mesh, each quad as the triangles (0 1 2) and (0 2 3).
 std::vector<std::int32_t> surface_triangles(const Topology& topology);

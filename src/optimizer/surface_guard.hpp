@@ -28,7 +28,7 @@ public:
     /// bound (long CAD triangles would otherwise allow large deviations).
     SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance, double cap)
         : points_(points), triangles_(std::move(triangles)), tolerance_(tolerance) {
-        faces_ = vertex_faces(triangles_, points_.size());
+        faces_ = vertex_incidence(triangles_, 3, points_.size());  // degenerate faces too: they bound the distance like any other
         shapes_.resize(triangles_.size() / 3);
         for (std::size_t f = 0; f < shapes_.size(); ++f) {
             const Vec3 &a = points_[triangles_[3 * f]], &b = points_[triangles_[3 * f + 1]], &c = points_[triangles_[3 * f + 2]];
@@ -246,19 +246,6 @@ private:
         const double len2 = norm2(ab);
         const double t = len2 > 0 ? std::clamp(dot(ax, ab) / len2, 0.0, 1.0) : 0.0;
         return norm2(ax - t * ab);
-    }
-
-    // Faces of each vertex, ascending (degenerate ones too: they bound the distance like any other).
-    static Csr vertex_faces(const std::vector<std::int32_t>& triangles, std::size_t vertex_count) {
-        Csr csr;
-        csr.offsets.assign(vertex_count + 1, 0);
-        for (std::int32_t v : triangles) ++csr.offsets[static_cast<std::size_t>(v) + 1];
-        for (std::size_t v = 0; v < vertex_count; ++v) csr.offsets[v + 1] += csr.offsets[v];
-        csr.items.resize(triangles.size());
-        std::vector<std::int32_t> fill(csr.offsets.begin(), csr.offsets.end() - 1);
-        for (std::size_t i = 0; i < triangles.size(); ++i)
-            csr.items[static_cast<std::size_t>(fill[static_cast<std::size_t>(triangles[i])]++)] = static_cast<std::int32_t>(i / 3);
-        return csr;
     }
 
     std::vector<Vec3> points_;  ///< input positions (a copy: the mesh moves)

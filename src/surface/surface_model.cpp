@@ -12,6 +12,7 @@
 #include "dmo/error.hpp"
 #include "mesh/vec.hpp"
 #include "parallel/thread_count.hpp"
+#include "parallel/vertex_chunks.hpp"
 #include "surface/patch_fit.hpp"
 
 namespace dmo {
@@ -273,15 +274,13 @@ void SurfaceModel::build_blend_sets() {
     // Vertex chunks in parallel, each into its own list, concatenated in
     // vertex order: the same Csr for any thread count.
     const std::size_t n = points_.size();
-    const int chunks = n < 4096 ? 1 : std::max(1, resolve_threads(threads_));
-    std::vector<Csr> part(static_cast<std::size_t>(chunks));
-#pragma omp parallel for schedule(static, 1) num_threads(chunks)
-    for (int c = 0; c < chunks; ++c) {
-        Csr& out = part[static_cast<std::size_t>(c)];
+    const int threads = n < 4096 ? 1 : resolve_threads(threads_);
+    std::vector<Csr> part(static_cast<std::size_t>(std::max(1, threads)));
+    for_vertex_chunks(n, threads, [&](std::size_t begin, std::size_t end, int chunk) {
+        Csr& out = part[static_cast<std::size_t>(chunk)];
         out.offsets.clear();
         std::vector<std::int32_t> set;
-        for (std::size_t k = n * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunks);
-             k < n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(chunks); ++k) {
+        for (std::size_t k = begin; k < end; ++k) {
             const auto row = vertex_faces_.row(k);
             const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
             for (std::int32_t s = 0; s < sector_count_[k]; ++s) {
@@ -305,7 +304,7 @@ void SurfaceModel::build_blend_sets() {
                 out.offsets.push_back(static_cast<std::int32_t>(out.items.size()));  // row ends, local
             }
         }
-    }
+    });
     blend_ = Csr{};
     std::size_t total = 0;
     for (const Csr& p : part) total += p.items.size();
