@@ -204,7 +204,7 @@ int run_optimize(const OptimizeArgs& a) {
                          {"bounding_box_diagonal", geometry.diagonal}};
         if (geometry.relative_volume) j["geometry"]["relative_volume"] = *geometry.relative_volume;
         // Peak resident memory of the whole command so far (reading, the input
-        // copy kept for the geometry report, optimisation), per element.
+        // positions kept for the geometry report, optimisation), per element.
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         const double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux: kilobytes
