@@ -146,6 +146,10 @@ struct EstimatedSurfaceSpace {
     Vec3 map(const Param& xi) const { return model->surface_point(k, xi[0], xi[1]); }
     /// k's own patch, without the blend: screens the candidates (the best few are then mapped by `map`).
     Vec3 map_screen(const Param& xi) const { return model->patch_surface_point(k, xi[0], xi[1]); }
+    /// map_screen over the grid axis[0] x axis[1] (last axis fastest).
+    void map_screen_grid(const std::array<std::array<double, 64>, 2>& axis, int n, Vec3* out) const {
+        model->patch_surface_grid(k, axis[0].data(), n, axis[1].data(), n, out);
+    }
     bool admissible(const Vec3& x) const { return guard->admissible(k, *fan, x); }
 };
 

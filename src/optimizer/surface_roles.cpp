@@ -152,6 +152,7 @@ std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topolo
     SurfaceModelOptions so;
     so.feature_angle = options.feature_angle;
     so.corner_angle = options.feature_angle;
+    so.threads = options.threads;
     if (options.min_feature_edges <= 1) return std::make_unique<SurfaceModel>(mesh.points, triangles, so, user_edges, corners);
     // First a look at the creases only, then the model is finished with the significant ones.
     so.features_only = true;

@@ -175,7 +175,10 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
             // Spaces whose exact map is costly (the blended surface estimate)
             // screen all candidates on a cheap approximation of it, then map the
             // best few exactly and judge those in full precision.
-            generate(space, axis, p.n, scratch.positions.data(), true);
+            if constexpr (requires { space.map_screen_grid(axis, p.n, scratch.positions.data()); })
+                space.map_screen_grid(axis, p.n, scratch.positions.data());
+            else
+                generate(space, axis, p.n, scratch.positions.data(), true);
             eval.batch(scratch.positions.data(), count, scratch.qualities.data(), -std::numeric_limits<double>::infinity(), false);
             constexpr int kRefine = 8;
             std::array<std::pair<double, int>, kRefine> top{};

@@ -502,6 +502,37 @@ Vec3 SurfaceModel::patch_surface_point(std::int32_t k, double u, double v) const
     return p < 0 ? q : patch_point(patches_[static_cast<std::size_t>(p)], q);
 }
 
+void SurfaceModel::patch_surface_grid(std::int32_t k, const double* us, int nu, const double* vs, int nv, Vec3* out) const {
+    const auto ks = static_cast<std::size_t>(k);
+    if (kind_[ks] != SurfaceVertexKind::Smooth || sector_count_[ks] != 1) {
+        for (int i = 0; i < nu; ++i)
+            for (int j = 0; j < nv; ++j) out[i * nv + j] = patch_surface_point(k, us[i], vs[j]);
+        return;
+    }
+    // A Smooth vertex's frame is its patch's frame: patch_point of the plane
+    // point, inlined with the same operations, over a whole row at once.
+    const Patch& p = patches_[static_cast<std::size_t>(patch_begin_[ks])];
+    const Frame& f = p.frame;
+    const double ox = f.origin[0], oy = f.origin[1], oz = f.origin[2];
+    const double t1x = f.t1[0], t1y = f.t1[1], t1z = f.t1[2], t2x = f.t2[0], t2y = f.t2[1], t2z = f.t2[2];
+    const double nx = f.normal[0], ny = f.normal[1], nz = f.normal[2];
+    for (int i = 0; i < nu; ++i) {
+        const double u = us[i];
+        Vec3* row = out + static_cast<std::ptrdiff_t>(i) * nv;
+#pragma omp simd
+        for (int j = 0; j < nv; ++j) {
+            const double v = vs[j];
+            const double dx = (ox + (u * t1x + v * t2x)) - ox, dy = (oy + (u * t1y + v * t2y)) - oy,
+                         dz = (oz + (u * t1z + v * t2z)) - oz;
+            const double pu = dx * t1x + dy * t1y + dz * t1z, pv = dx * t2x + dy * t2y + dz * t2z;
+            const double w = p.a * pu * pu + p.b * pu * pv + p.c * pv * pv;
+            row[j][0] = ox + (pu * t1x + pv * t2x + w * nx);
+            row[j][1] = oy + (pu * t1y + pv * t2y + w * ny);
+            row[j][2] = oz + (pu * t1z + pv * t2z + w * nz);
+        }
+    }
+}
+
 Vec3 SurfaceModel::surface_normal(std::int32_t k, double u, double v) const {
     const Frame& f = frame(k);
     if (u == 0 && v == 0) return f.normal;
