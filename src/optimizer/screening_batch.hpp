@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dmo/mesh.hpp"
+#include "mesh/vec.hpp"
 
 #if defined(__AVX__)
 #include <immintrin.h>
