@@ -144,6 +144,12 @@ struct EstimatedSurfaceSpace {
     Param start() const { return p0; }
     Param extent() const { return extents; }
     Vec3 map(const Param& xi) const { return model->surface_point(k, xi[0], xi[1]); }
+    /// map() of params[0..m) into out[0..m) (m <= 16), the blend shared across them.
+    void map_many(const Param* params, int m, Vec3* out) const {
+        double us[16], vs[16];
+        for (int i = 0; i < m; ++i) us[i] = params[i][0], vs[i] = params[i][1];
+        model->surface_points(k, us, vs, m, out);
+    }
     /// k's own patch, without the blend: screens the candidates (the best few are then mapped by `map`).
     Vec3 map_screen(const Param& xi) const { return model->patch_surface_point(k, xi[0], xi[1]); }
     /// map_screen over the grid axis[0] x axis[1] (last axis fastest).

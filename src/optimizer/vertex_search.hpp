@@ -184,12 +184,22 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
             std::array<std::pair<double, int>, kRefine> top{};
             // The kRefine best screened candidates (ties: lower index) in one pass.
             const int found = best_few<kRefine>(scratch.qualities, count, top);
-            for (int r = 0; r < found; ++r) {
-                const int i = top[static_cast<std::size_t>(r)].second;
-                Vec3& x = scratch.positions[static_cast<std::size_t>(i)];
-                x = space.map(params_of(axis, i, p.n, space));
-                top[static_cast<std::size_t>(r)].first = eval.exact(x);
+            if constexpr (requires(const typename Space::Param* xi, Vec3* out) { space.map_many(xi, 1, out); }) {
+                // All exact maps of the level at once (they share the blend set).
+                std::array<typename Space::Param, kRefine> params;
+                std::array<Vec3, kRefine> mapped;
+                for (int r = 0; r < found; ++r) params[static_cast<std::size_t>(r)] = params_of(axis, top[static_cast<std::size_t>(r)].second, p.n, space);
+                space.map_many(params.data(), found, mapped.data());
+                for (int r = 0; r < found; ++r)
+                    scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)] = mapped[static_cast<std::size_t>(r)];
+            } else {
+                for (int r = 0; r < found; ++r) {
+                    const int i = top[static_cast<std::size_t>(r)].second;
+                    scratch.positions[static_cast<std::size_t>(i)] = space.map(params_of(axis, i, p.n, space));
+                }
             }
+            for (int r = 0; r < found; ++r)
+                top[static_cast<std::size_t>(r)].first = eval.exact(scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)]);
             // Best exact value first (ties: lower index), then the first admissible one.
             std::sort(top.begin(), top.begin() + found,
                       [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });

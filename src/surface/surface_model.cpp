@@ -502,6 +502,68 @@ Vec3 SurfaceModel::patch_surface_point(std::int32_t k, double u, double v) const
     return p < 0 ? q : patch_point(patches_[static_cast<std::size_t>(p)], q);
 }
 
+void SurfaceModel::surface_points(std::int32_t k, const double* us, const double* vs, int m, Vec3* out) const {
+    constexpr int kLanes = 16;
+    const auto ks = static_cast<std::size_t>(k);
+    if (m > kLanes || kind_[ks] != SurfaceVertexKind::Smooth || sector_count_[ks] != 1) {
+        for (int i = 0; i < m; ++i) out[i] = surface_point(k, us[i], vs[i]);
+        return;
+    }
+    // surface_point's operations, lane by lane: the point on k's own patch,
+    // then eq. 13 over the blend set, which all points share.
+    const std::int32_t patch = patch_begin_[ks];
+    const Patch& own = patches_[static_cast<std::size_t>(patch)];
+    const Frame& f = own.frame;  // == frame(k) for a Smooth k
+    const double h = edge_scale(k), inv_h2 = 1.0 / (h * h);
+    double x[3][kLanes], sum[3][kLanes], weights[kLanes];
+    bool at_vertex[kLanes];
+#pragma omp simd
+    for (int i = 0; i < m; ++i) {
+        double q[3];
+        for (int c = 0; c < 3; ++c) q[c] = f.origin[c] + (us[i] * f.t1[c] + vs[i] * f.t2[c]);
+        const double d[3] = {q[0] - f.origin[0], q[1] - f.origin[1], q[2] - f.origin[2]};
+        const double u = d[0] * f.t1[0] + d[1] * f.t1[1] + d[2] * f.t1[2], v = d[0] * f.t2[0] + d[1] * f.t2[1] + d[2] * f.t2[2];
+        const double w = own.a * u * u + own.b * u * v + own.c * v * v;
+        for (int c = 0; c < 3; ++c) x[c][i] = f.origin[c] + (u * f.t1[c] + v * f.t2[c] + w * f.normal[c]);
+        for (int c = 0; c < 3; ++c) sum[c][i] = 0;
+        weights[i] = 0;
+        at_vertex[i] = false;
+    }
+    for (std::int32_t q : blend_.row(static_cast<std::size_t>(patch))) {
+        const Patch& p = patches_[static_cast<std::size_t>(q)];
+        const Frame& g = p.frame;
+        if (q == patch) {  // the own patch: x itself (offset 0), and exact at the vertex
+#pragma omp simd
+            for (int i = 0; i < m; ++i) {
+                const double e[3] = {x[0][i] - g.origin[0], x[1][i] - g.origin[1], x[2][i] - g.origin[2]};
+                const double d2 = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) * inv_h2;
+                at_vertex[i] = at_vertex[i] || d2 == 0;
+                weights[i] += 1.0 / (d2 + kBlendEps);
+            }
+            continue;
+        }
+#pragma omp simd
+        for (int i = 0; i < m; ++i) {
+            const double e[3] = {x[0][i] - g.origin[0], x[1][i] - g.origin[1], x[2][i] - g.origin[2]};
+            const double d2 = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) * inv_h2;
+            const double wt = 1.0 / (d2 + kBlendEps);
+            const double u = e[0] * g.t1[0] + e[1] * g.t1[1] + e[2] * g.t1[2], v = e[0] * g.t2[0] + e[1] * g.t2[1] + e[2] * g.t2[2];
+            const double w = p.a * u * u + p.b * u * v + p.c * v * v;
+            for (int c = 0; c < 3; ++c)
+                sum[c][i] = sum[c][i] + wt * ((g.origin[c] + (u * g.t1[c] + v * g.t2[c] + w * g.normal[c])) - x[c][i]);
+            weights[i] += wt;
+        }
+    }
+    for (int i = 0; i < m; ++i) {
+        if (at_vertex[i]) {
+            out[i] = {x[0][i], x[1][i], x[2][i]};
+            continue;
+        }
+        const double s = 1.0 / weights[i];
+        for (int c = 0; c < 3; ++c) out[i][c] = x[c][i] + s * sum[c][i];
+    }
+}
+
 void SurfaceModel::patch_surface_grid(std::int32_t k, const double* us, int nu, const double* vs, int nv, Vec3* out) const {
     const auto ks = static_cast<std::size_t>(k);
     if (kind_[ks] != SurfaceVertexKind::Smooth || sector_count_[ks] != 1) {

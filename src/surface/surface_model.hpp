@@ -154,6 +154,9 @@ public:
     /// The point of k's own patch at (u, v), without the blend: agrees with
     /// surface_point at k and to second order around it; a cheap approximation.
     Vec3 patch_surface_point(std::int32_t k, double u, double v) const;
+    /// surface_point(k, us[i], vs[i]) for i < m into out[i]: a Smooth k blends
+    /// all m points over its one blend set at once (vectorised across points).
+    void surface_points(std::int32_t k, const double* us, const double* vs, int m, Vec3* out) const;
     /// patch_surface_point(k, us[i], vs[j]) into out[i * nv + j] for the grid
     /// of us x vs: one patch for a Smooth k, so the loop runs vectorised.
     void patch_surface_grid(std::int32_t k, const double* us, int nu, const double* vs, int nv, Vec3* out) const;

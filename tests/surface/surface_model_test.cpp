@@ -9,6 +9,7 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "dmo/error.hpp"
 #include "mesh/vec.hpp"
@@ -687,6 +688,53 @@ TEST(SurfaceModel, CompleteEqualsDirectConstruction) {
         EXPECT_EQ(a, b);
         EXPECT_EQ(staged.nearest_original(a, k), direct.nearest_original(b, k));
     }
+}
+
+// The batched maps the search uses are the one-point maps up to rounding (the
+// vectorised loops may fuse multiply-adds differently): on Smooth vertices
+// (their vectorised paths) and on Feature and Corner vertices (the fallback),
+// including the vertex itself (u = v = 0).
+void expect_near(const Vec3& a, const Vec3& b, double scale) {
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(a[c], b[c], 1e-14 * scale);
+}
+
+void expect_batched_maps_equal(const SurfaceModel& m) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
+        const double r = 0.6 * m.reach(k);
+        std::array<double, 12> us{}, vs{};
+        for (std::size_t i = 1; i < us.size(); ++i) us[i] = r * unit(rng), vs[i] = r * unit(rng);
+        std::array<Vec3, 12> batch{};
+        m.surface_points(k, us.data(), vs.data(), static_cast<int>(us.size()), batch.data());
+        const double scale = norm(m.frame(k).origin) + m.reach(k);
+        for (std::size_t i = 0; i < us.size(); ++i) {
+            SCOPED_TRACE("vertex " + std::to_string(k) + " point " + std::to_string(i));
+            expect_near(batch[i], m.surface_point(k, us[i], vs[i]), scale);
+        }
+        EXPECT_EQ(batch[0], m.frame(k).origin);  // exact at the vertex
+        std::array<Vec3, 5 * 7> grid{};
+        m.patch_surface_grid(k, us.data(), 5, vs.data(), 7, grid.data());
+        for (int i = 0; i < 5; ++i)
+            for (int j = 0; j < 7; ++j) {
+                SCOPED_TRACE("vertex " + std::to_string(k) + " grid " + std::to_string(i) + "," + std::to_string(j));
+                expect_near(grid[static_cast<std::size_t>(i * 7 + j)],
+                            m.patch_surface_point(k, us[static_cast<std::size_t>(i)], vs[static_cast<std::size_t>(j)]), scale);
+            }
+    }
+}
+
+TEST(SurfaceModel, BatchedMapsEqualOnePointMaps) {
+    Surface sphere = test::icosphere(3);
+    test::jitter_on_sphere(sphere, 0.25, 0.075);
+    const SurfaceModel round = model_of(sphere);
+    ASSERT_EQ(round.counts().smooth, round.vertex_count());
+    expect_batched_maps_equal(round);
+    const SurfaceModel cube = model_of(test::cube_surface(6));  // Feature and Corner vertices: the fallback
+    ASSERT_GT(cube.counts().feature, 0u);
+    ASSERT_GT(cube.counts().corner, 0u);
+    ASSERT_GT(cube.counts().smooth, 0u);
+    expect_batched_maps_equal(cube);
 }
 
 }  // namespace
