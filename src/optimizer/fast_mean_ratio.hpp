@@ -117,6 +117,25 @@ public:
     /// Mean ratio from a comparable score (for reporting and tests).
     static double to_mean_ratio(double score_value);
 
+    /// exact() of xs[0..m) into out[0..m) (m <= 16), vectorised across the points.
+    void exact_many(const Vec3* xs, int m, double* out) const {
+        double yx[16], yy[16], yz[16], y2[16];
+        for (int i = 0; i < m; ++i) {
+            yx[i] = xs[i][0] - origin_[0], yy[i] = xs[i][1] - origin_[1], yz[i] = xs[i][2] - origin_[2];
+            y2[i] = static_cast<double>(kQuadratic) * (yx[i] * yx[i] + yy[i] * yy[i] + yz[i] * yz[i]);
+            out[i] = std::numeric_limits<double>::infinity();
+        }
+        for (const Element& e : elements_) {
+#pragma omp simd
+            for (int i = 0; i < m; ++i) {
+                const double measure = e.alpha - (yx[i] * e.nx + yy[i] * e.ny + yz[i] * e.nz);
+                const double sum_l2 = y2[i] - 2.0 * (yx[i] * e.sx + yy[i] * e.sy + yz[i] * e.sz) + e.k;
+                const double value = score(measure, sum_l2);
+                out[i] = value < out[i] ? value : out[i];
+            }
+        }
+    }
+
 private:
     static double score(double measure, double sum_l2) {
         if constexpr (Type == ElementType::Tetrahedron) {

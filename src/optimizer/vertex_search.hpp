@@ -198,8 +198,16 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
                     scratch.positions[static_cast<std::size_t>(i)] = space.map(params_of(axis, i, p.n, space));
                 }
             }
-            for (int r = 0; r < found; ++r)
-                top[static_cast<std::size_t>(r)].first = eval.exact(scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)]);
+            if constexpr (requires(const Vec3* xs, double* out) { eval.exact_many(xs, 1, out); }) {
+                std::array<Vec3, kRefine> xs;
+                std::array<double, kRefine> exact;
+                for (int r = 0; r < found; ++r) xs[static_cast<std::size_t>(r)] = scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)];
+                eval.exact_many(xs.data(), found, exact.data());
+                for (int r = 0; r < found; ++r) top[static_cast<std::size_t>(r)].first = exact[static_cast<std::size_t>(r)];
+            } else {
+                for (int r = 0; r < found; ++r)
+                    top[static_cast<std::size_t>(r)].first = eval.exact(scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)]);
+            }
             // Best exact value first (ties: lower index), then the first admissible one.
             std::sort(top.begin(), top.begin() + found,
                       [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });

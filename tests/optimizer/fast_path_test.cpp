@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "dmo/io.hpp"
 #include "dmo/optimize.hpp"
@@ -135,6 +136,41 @@ TEST(FastPath, SameResultOnWholeRunWithinScreeningPrecision) {
     optimize(b, o);
     const auto qa = element_qualities(a, Metric::MeanRatio), qb = element_qualities(b, Metric::MeanRatio);
     EXPECT_NEAR(*std::min_element(qa.begin(), qa.end()), *std::min_element(qb.begin(), qb.end()), 1e-3);
+}
+
+// The batched exact values a level's best few get are exact() of each, up to
+// rounding (the vectorised loop may fuse multiply-adds differently).
+template <class Evaluator>
+void expect_batch_matches(const Evaluator& eval, const Vec3& at, double reach, std::mt19937& rng) {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::array<Vec3, 11> xs{};
+    for (Vec3& x : xs) x = at + Vec3{reach * unit(rng), reach * unit(rng), reach * unit(rng)};
+    xs[0] = at;
+    std::array<double, 11> batch{};
+    eval.exact_many(xs.data(), static_cast<int>(xs.size()), batch.data());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        const double one = eval.exact(xs[i]);
+        ASSERT_NEAR(batch[i], one, 1e-12 * std::max(1.0, std::abs(one))) << "point " << i;
+    }
+}
+
+TEST(FastPath, BatchedExactValuesEqualOnePointValues) {
+    std::mt19937 rng(5);
+    const Mesh tets = test::jittered_tet_cube(5, 0.35);
+    const Topology tt = build_topology(ElementType::Tetrahedron, oriented_elements(tets, detect_frame(tets)), tets.points.size());
+    FastMeanRatioEvaluator<ElementType::Tetrahedron> tet;
+    for (std::int32_t v = 0; v < static_cast<std::int32_t>(tets.points.size()); ++v) {
+        if (tt.vertex_elements.row(v).empty()) continue;
+        tet.gather(tt, tets.points, v, Vec3{0, 0, 1});
+        expect_batch_matches(tet, tets.points[v], 0.1, rng);
+    }
+    const Mesh sphere = test::jittered_icosphere(3, 0.35);
+    const Topology ts = build_topology(ElementType::Triangle, sphere.elements_of(ElementType::Triangle), sphere.points.size());
+    FastSurfaceMeanRatioEvaluator tri;
+    for (std::int32_t v = 0; v < static_cast<std::int32_t>(sphere.points.size()); ++v) {
+        tri.gather(ts, sphere.points, v, normalized(sphere.points[v]));
+        expect_batch_matches(tri, sphere.points[v], 0.05, rng);
+    }
 }
 
 }  // namespace
