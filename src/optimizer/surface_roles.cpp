@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
-#include <map>
 #include <numbers>
-#include <set>
+#include <cstdint>
+#include <vector>
 
 #include "dmo/metrics.hpp"
 #include "mesh/vec.hpp"
@@ -16,23 +16,37 @@ namespace {
 
 // Edges shared by stored triangles with different references (or entities).
 std::vector<std::int32_t> reference_seams(const Mesh& mesh) {
-    std::map<std::pair<std::int32_t, std::int32_t>, std::int64_t> first_ref;
-    std::set<std::pair<std::int32_t, std::int32_t>> seams;
+    // (edge, reference) of every stored triangle edge; a seam is an edge seen
+    // with two different references. One reference overall: no seams (common).
+    struct EdgeRef {
+        std::uint64_t edge;  ///< (smaller vertex << 32) | larger
+        std::int64_t ref;
+    };
+    std::vector<EdgeRef> all;
+    bool mixed = false;
     for (const ElementBlock& block : mesh.blocks) {
         if (block.type != ElementType::Triangle || (block.ref.empty() && block.entity.empty())) continue;
         for (std::size_t e = 0; e < block.size(); ++e) {
             const std::int64_t ref = (block.ref.empty() ? 0 : static_cast<std::int64_t>(block.ref[e]) << 32) +
                                      (block.entity.empty() ? 0 : block.entity[e]);
+            mixed = mixed || (!all.empty() && ref != all.front().ref);
             for (int j = 0; j < 3; ++j) {
                 std::int32_t a = block.nodes[3 * e + j], b = block.nodes[3 * e + (j + 1) % 3];
                 if (a > b) std::swap(a, b);
-                const auto [it, fresh] = first_ref.emplace(std::make_pair(a, b), ref);
-                if (!fresh && it->second != ref) seams.insert({a, b});
+                all.push_back({(static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b), ref});
             }
         }
     }
     std::vector<std::int32_t> out;
-    for (const auto& [a, b] : seams) out.insert(out.end(), {a, b});
+    if (!mixed) return out;
+    std::sort(all.begin(), all.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.edge < y.edge || (x.edge == y.edge && x.ref < y.ref); });
+    for (std::size_t i = 0; i < all.size();) {
+        std::size_t j = i + 1;
+        while (j < all.size() && all[j].edge == all[i].edge) ++j;
+        if (all[j - 1].ref != all[i].ref)  // sorted by reference within the edge: first != last means two differ
+            out.insert(out.end(), {static_cast<std::int32_t>(all[i].edge >> 32), static_cast<std::int32_t>(all[i].edge & 0xffffffffu)});
+        i = j;
+    }
     return out;
 }
 

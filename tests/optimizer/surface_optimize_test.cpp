@@ -3,6 +3,7 @@
 // vertices on their surface, volume, and never fold or invert.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -164,6 +165,54 @@ TEST(SurfaceOptimize, IdenticalForOneAndTwoThreads) {
     o.threads = 2;
     optimize(b, o);
     EXPECT_EQ(a.points, b.points);
+}
+
+double segment_distance2(const Vec3& x, const Vec3& a, const Vec3& b) {
+    const Vec3 ab = b - a, ax = x - a;
+    const double t = std::clamp(dot(ax, ab) / norm2(ab), 0.0, 1.0);
+    return norm2(ax - t * ab);
+}
+
+// Stored triangles of different references meet along feature lines (the
+// seams): a sphere tagged 1 above z = 0.1 and 2 below gets a feature curve
+// along the tag border whatever its (absent) crease angle, and its vertices
+// stay on the input seam edges; with one tag throughout there is none.
+TEST(SurfaceOptimize, ReferenceSeamsBecomeFeatureCurves) {
+    Mesh m = test::jittered_icosphere(3, 0.3);
+    ElementBlock& b = m.blocks.front();
+    ASSERT_EQ(b.type, ElementType::Triangle);
+    b.ref.assign(b.size(), 1);
+    Mesh same = m;
+    std::vector<std::uint8_t> on_seam_side(m.points.size(), 0);  // 1: has a face of tag 1, 2: of tag 2
+    for (std::size_t e = 0; e < b.size(); ++e) {
+        const std::int32_t* t = &b.nodes[3 * e];
+        const double z = (m.points[t[0]][2] + m.points[t[1]][2] + m.points[t[2]][2]) / 3;
+        b.ref[e] = z > 0.1 ? 1 : 2;
+        for (int j = 0; j < 3; ++j) on_seam_side[t[j]] |= static_cast<std::uint8_t>(b.ref[e]);
+    }
+    std::size_t seam_vertices = 0;
+    for (std::uint8_t s : on_seam_side) seam_vertices += s == 3;
+    ASSERT_GT(seam_vertices, 10u);
+    const Mesh input = m;
+    const OptimizeReport tagged = optimize(m, {});
+    EXPECT_EQ(tagged.vertices.feature + tagged.vertices.corners, seam_vertices);
+    EXPECT_GT(tagged.vertices.feature, 0u);
+    const OptimizeReport untagged = optimize(same, {});
+    EXPECT_EQ(untagged.vertices.feature, 0u);
+    // Seam vertices end on an input seam edge (a segment between two seam vertices).
+    std::vector<std::array<std::int32_t, 2>> seam_edges;
+    for (std::size_t e = 0; e < b.size(); ++e)
+        for (int j = 0; j < 3; ++j) {
+            const std::int32_t a = b.nodes[3 * e + j], c = b.nodes[3 * e + (j + 1) % 3];
+            if (on_seam_side[a] == 3 && on_seam_side[c] == 3) seam_edges.push_back({a, c});
+        }
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+        if (on_seam_side[v] != 3) continue;
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& [a, c] : seam_edges)
+            best = std::min(best, segment_distance2(m.points[v], input.points[a], input.points[c]));
+        EXPECT_LT(std::sqrt(best), 1e-9) << "seam vertex " << v;
+    }
 }
 
 }  // namespace
