@@ -79,14 +79,8 @@ public:
 
     /// Comparable quality at x, in double: verifies a screened candidate.
     double exact(const Vec3& x) const {
-        const Vec3 y = x - origin_;
-        const double y2 = static_cast<double>(kQuadratic) * norm2(y);
-        double q = std::numeric_limits<double>::infinity();
-        for (const Element& e : elements_) {
-            const double measure = e.alpha - (y[0] * e.nx + y[1] * e.ny + y[2] * e.nz);
-            const double sum_l2 = y2 - 2.0 * (y[0] * e.sx + y[1] * e.sy + y[2] * e.sz) + e.k;
-            q = std::min(q, score(measure, sum_l2));
-        }
+        double q;
+        exact_many(&x, 1, &q);
         return q;
     }
 

@@ -57,23 +57,15 @@ public:
 
     /// exact() of xs[0..m) into out[0..m) (m <= 16), vectorised across the points.
     void exact_many(const Vec3* xs, int m, double* out) const {
-        double yx[16], yy[16], yz[16], y2[16];
+        double yx[16], yy[16], yz[16];
         for (int i = 0; i < m; ++i) {
             yx[i] = xs[i][0] - origin_[0], yy[i] = xs[i][1] - origin_[1], yz[i] = xs[i][2] - origin_[2];
-            y2[i] = yx[i] * yx[i] + yy[i] * yy[i] + yz[i] * yz[i];
             out[i] = std::numeric_limits<double>::infinity();
         }
         for (const Element& e : elements_) {
 #pragma omp simd
             for (int i = 0; i < m; ++i) {
-                // score(e, y), lane by lane
-                const double cx = e.c0[0] - (yy[i] * e.d[2] - yz[i] * e.d[1]);
-                const double cy = e.c0[1] - (yz[i] * e.d[0] - yx[i] * e.d[2]);
-                const double cz = e.c0[2] - (yx[i] * e.d[1] - yy[i] * e.d[0]);
-                const double sum_l2 = 2.0 * y2[i] - 2.0 * (yx[i] * e.s[0] + yy[i] * e.s[1] + yz[i] * e.s[2]) + e.k;
-                const double c2 = cx * cx + cy * cy + cz * cz;
-                const double signed_c2 = (cx * e.n[0] + cy * e.n[1] + cz * e.n[2]) >= 0 ? c2 : -c2;
-                const double value = signed_c2 / (sum_l2 * sum_l2);
+                const double value = score(e, Vec3{yx[i], yy[i], yz[i]});
                 out[i] = value < out[i] ? value : out[i];
             }
         }
