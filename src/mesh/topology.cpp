@@ -79,7 +79,7 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     std::vector<Found> found(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
     std::vector<std::int32_t> neighbor_count(vertex_count, 0);
     // Small meshes in one chunk: a parallel region costs more than the work.
-    const int chunks = for_vertex_chunks(vertex_count, vertex_count < 8192 ? 1 : omp_get_max_threads(),
+    const int chunks = for_vertex_chunks(vertex_count, vertex_count < 1024 ? 1 : omp_get_max_threads(),
                                          [&](std::size_t begin, std::size_t end, int chunk) {
         Found& out = found[static_cast<std::size_t>(chunk)];
         std::array<std::array<std::int32_t, 3>, 4> local{};

@@ -406,6 +406,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     std::vector<std::uint8_t> touched_flag(mesh.points.size(), 0);
     std::vector<std::size_t> touched;
     const auto nodes = static_cast<std::size_t>(c.topology.nodes);
+    std::vector<std::vector<std::int32_t>> candidates(colors.size());
     clock.lap("qualities");
     report.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int sweep = 1; sweep <= options.max_iterations; ++sweep) {
@@ -417,14 +418,24 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         const auto due = [&](std::int32_t v) {
             return (!options.active_set || active[v].load(std::memory_order_relaxed)) && vertex_q[v] < focus_below;
         };
+        // Each colour's vertices inside the focus band (fixed for the sweep); whether
+        // one is active is asked when it is reached, as earlier colours may wake it.
         std::size_t due_at_start = 0;
-        for (std::size_t v = 0; v < movable.size(); ++v) due_at_start += movable[v] && due(static_cast<std::int32_t>(v));
+        for (std::size_t gi = 0; gi < colors.size(); ++gi) {
+            auto& list = candidates[gi];
+            list.clear();
+            for (std::int32_t v : colors[gi])
+                if (vertex_q[static_cast<std::size_t>(v)] < focus_below) {
+                    list.push_back(v);
+                    due_at_start += !options.active_set || active[static_cast<std::size_t>(v)].load(std::memory_order_relaxed);
+                }
+        }
         std::size_t updates = 0, moved = 0;
         double max_move = 0;
         // One parallel region per sweep; the implicit barrier after each colour
         // keeps colours apart (vertices of one colour never read each other).
-        // Small sweeps run on one thread: the result is the same, the barriers cost more than the work.
-        const int sweep_threads = due_at_start < 128 ? 1 : threads;
+        // A handful of updates runs on one thread: the result is the same, the barriers cost more than the work.
+        const int sweep_threads = due_at_start < 16 ? 1 : threads;
 #pragma omp parallel num_threads(sweep_threads) reduction(+ : updates, moved) reduction(max : max_move)
         {
             GeneralEvaluator eval = prototype;
@@ -434,8 +445,10 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             UpdateScratch scratch;
             for (std::size_t gi = 0; gi < colors.size(); ++gi) {
                 // Symmetric sweeps: colours forward, then backward.
-                const auto& group = colors[sweep % 2 == 1 ? gi : colors.size() - 1 - gi];
-#pragma omp for schedule(dynamic, 64)
+                const auto& group = candidates[sweep % 2 == 1 ? gi : colors.size() - 1 - gi];
+                // Fine chunks: an update costs microseconds, a chunk claim nanoseconds, and the
+                // focused sweeps have only a few vertices per colour to share out.
+#pragma omp for schedule(dynamic, 4)
                 for (std::int64_t i = 0; i < static_cast<std::int64_t>(group.size()); ++i) {
                     const std::int32_t v = group[static_cast<std::size_t>(i)];
                     if (!due(v)) continue;
