@@ -150,10 +150,19 @@ public:
         for (std::int32_t w : ids) watch(w);
     }
 
-    /// True when the prepared vertex may move to x: x and the edge midpoints
-    /// and centroids of its surface triangles lie near the input faces around
-    /// original vertex k, and the watched input vertices stay covered.
+    /// True when the prepared vertex may move to x: the watched input vertices
+    /// stay covered, and x and the edge midpoints and centroids of its surface
+    /// triangles lie near the input faces around original vertex k.
     bool admissible(std::int32_t k, const Fan& fan, const Vec3& x) const {
+        // The watches first: they reject as often as the rest together, and cost least.
+        for (const Fan::Watch& w : fan.watches) {
+            bool covered = false;
+            for (std::int32_t j = w.begin; j < w.end && !covered; ++j) {
+                const auto& [a, b] = fan.corners[static_cast<std::size_t>(fan.watch_faces[static_cast<std::size_t>(j)])];
+                covered = point_triangle_distance2(w.input, x, a, b) <= w.limit2;
+            }
+            if (!covered) return false;
+        }
         std::size_t hint = 0;  // the face that took the last point is tried first for the next
         if (!near(k, x, hint)) return false;
         // An edge midpoint usually lies by the input edge between the vertex and
@@ -174,14 +183,6 @@ public:
             const Vec3 centroid = (1.0 / 3.0) * (x + fan.corners[j][0] + fan.corners[j][1]);
             if (own && near_face(fan.face_ids[j], centroid, limit, limit2)) continue;
             if (!near(k, centroid, hint)) return false;
-        }
-        for (const Fan::Watch& w : fan.watches) {
-            bool covered = false;
-            for (std::int32_t j = w.begin; j < w.end && !covered; ++j) {
-                const auto& [a, b] = fan.corners[static_cast<std::size_t>(fan.watch_faces[static_cast<std::size_t>(j)])];
-                covered = point_triangle_distance2(w.input, x, a, b) <= w.limit2;
-            }
-            if (!covered) return false;
         }
         return true;
     }

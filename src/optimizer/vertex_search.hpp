@@ -145,7 +145,7 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
     while (level <= p.depth) {
         // Per-axis coordinates first, then all combinations (last axis fastest):
         // no divisions per candidate, and the innermost loop is a plain sweep.
-        std::array<std::array<double, 64>, D> axis{};
+        std::array<std::array<double, 64>, D> axis;  // only the first n are used: not zeroed (a memset per level)
         for (int k = 0; k < D; ++k)
             for (int i = 0; i < p.n; ++i)
                 axis[k][static_cast<std::size_t>(i)] = center[k] + half[k] * unit[static_cast<std::size_t>(i)];
