@@ -89,14 +89,19 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
             const auto vi = static_cast<std::int32_t>(v);
             bucket.clear();
             const std::size_t first = out.neighbors.size();
+            // Every corner is written, and kept (the end advances) only when new: no
+            // branch on the marks, which are as likely set as not.
+            out.neighbors.resize(first + t.vertex_elements.row(v).size() * static_cast<std::size_t>(t.nodes));
+            std::int32_t* dst = out.neighbors.data() + first;
+            std::size_t kept = 0;
+            seen[v] = vi;  // v is not its own neighbour
             for (std::int32_t e : t.vertex_elements.row(v)) {
                 const std::int32_t* el = &t.elements[static_cast<std::size_t>(e) * t.nodes];
                 for (int j = 0; j < t.nodes; ++j) {
                     const std::int32_t w = el[j];
-                    if (w != vi && seen[static_cast<std::size_t>(w)] != vi) {
-                        seen[static_cast<std::size_t>(w)] = vi;
-                        out.neighbors.push_back(w);
-                    }
+                    dst[kept] = w;
+                    kept += seen[static_cast<std::size_t>(w)] != vi;
+                    seen[static_cast<std::size_t>(w)] = vi;
                 }
                 if (type == ElementType::Tetrahedron) {
                     // Facet f leaves out vertex f; v lists those of its facets where it
@@ -129,6 +134,7 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
                     bucket.push_back({key, static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
                 }
             }
+            out.neighbors.resize(first + kept);
             std::sort(out.neighbors.begin() + static_cast<std::ptrdiff_t>(first), out.neighbors.end());
             neighbor_count[v] = static_cast<std::int32_t>(out.neighbors.size() - first);
             std::sort(bucket.begin(), bucket.end());

@@ -342,7 +342,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         const double tolerance = sliding_tets ? options.boundary_tolerance : options.surface_tolerance;
         const double diagonal = sliding_tets ? options.boundary_tolerance_diagonal : options.surface_tolerance_diagonal;
         c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), tolerance,
-                                                 diagonal * bounding_diagonal(mesh.points));
+                                                 diagonal * bounding_diagonal(mesh.points), options.threads);
         clock.lap("surface_guard");
         if (surface_mesh) orient_like_model(c.topology, *c.model);
         assign_surface_roles(c.topology, *c.model, options.boundary == BoundaryMode::Fixed, c.roles);

@@ -19,6 +19,8 @@
 
 #include "geometry/point_triangle.hpp"
 #include "mesh/topology.hpp"
+#include "parallel/thread_count.hpp"
+#include "parallel/vertex_chunks.hpp"
 
 namespace dmo {
 
@@ -26,11 +28,18 @@ class SurfaceGuard {
 public:
     /// `tolerance` is relative to the local edge length; `cap` is an absolute
     /// bound (long CAD triangles would otherwise allow large deviations).
-    SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance, double cap)
+    /// `threads`: for the set-up (0 = all hardware threads); the guard is the same for any count.
+    SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance, double cap,
+                 int threads = 0)
         : points_(points), triangles_(std::move(triangles)), tolerance_(tolerance) {
+        // Small surfaces on one thread: a parallel region costs more than their work.
+        const int workers = points_.size() < 2048 ? 1 : resolve_threads(threads);
         faces_ = vertex_incidence(triangles_, 3, points_.size());  // degenerate faces too: they bound the distance like any other
         shapes_.resize(triangles_.size() / 3);
-        for (std::size_t f = 0; f < shapes_.size(); ++f) {
+        const auto face_count = static_cast<std::int64_t>(shapes_.size());
+#pragma omp parallel for schedule(static) num_threads(workers)
+        for (std::int64_t fi = 0; fi < face_count; ++fi) {
+            const auto f = static_cast<std::size_t>(fi);
             const Vec3 &a = points_[triangles_[3 * f]], &b = points_[triangles_[3 * f + 1]], &c = points_[triangles_[3 * f + 2]];
             FaceShape& shape = shapes_[f];
             shape.centre = (1.0 / 3.0) * (a + b + c);
@@ -51,7 +60,10 @@ public:
             }
         }
         limit2_.assign(points_.size(), 0.0);
-        for (std::size_t v = 0; v < points_.size(); ++v) {
+        const auto vertex_count = static_cast<std::int64_t>(points_.size());
+#pragma omp parallel for schedule(static) num_threads(workers)
+        for (std::int64_t vi = 0; vi < vertex_count; ++vi) {
+            const auto v = static_cast<std::size_t>(vi);
             double sum = 0;
             int count = 0;
             for (std::int32_t f : faces_.row(v))
@@ -63,7 +75,7 @@ public:
             const double limit = std::min(tolerance_ * h, cap);
             limit2_[v] = limit * limit;
         }
-        build_two_rings();
+        build_two_rings(workers);
     }
 
     /// What judging the candidates of one vertex update needs, gathered once
@@ -209,20 +221,50 @@ public:
 private:
     // Per vertex: the faces of its two-ring, each once, its own faces first
     // (where an admissible point is found soonest).
-    void build_two_rings() {
-        std::vector<std::int32_t> mark(triangles_.size() / 3, -1);
-        two_ring_.offsets.assign(points_.size() + 1, 0);
-        for (std::size_t v = 0; v < points_.size(); ++v) {
-            const auto vi = static_cast<std::int32_t>(v);
-            auto add = [&](std::int32_t f) {
-                if (mark[static_cast<std::size_t>(f)] != vi) mark[static_cast<std::size_t>(f)] = vi, two_ring_.items.push_back(f);
-            };
-            for (std::int32_t f : faces_.row(v)) add(f);
-            for (std::int32_t f : faces_.row(v))
-                for (int j = 0; j < 3; ++j)
-                    for (std::int32_t g : faces_.row(static_cast<std::size_t>(triangles_[3 * static_cast<std::size_t>(f) + j]))) add(g);
-            two_ring_.offsets[v + 1] = static_cast<std::int32_t>(two_ring_.items.size());
-        }
+    // Vertex chunks in parallel, each into its own list, concatenated in vertex
+    // order: the same rings for any thread count.
+    void build_two_rings(int workers) {
+        const std::size_t n = points_.size();
+        std::vector<std::vector<std::int32_t>> items(static_cast<std::size_t>(workers));
+        std::vector<std::int32_t> count(n, 0);
+        for_vertex_chunks(n, workers, [&](std::size_t begin, std::size_t end, int chunk) {
+            std::vector<std::int32_t> mark(triangles_.size() / 3, -1);
+            std::vector<std::int32_t>& out = items[static_cast<std::size_t>(chunk)];
+            std::vector<std::int32_t> ring;
+            for (std::size_t v = begin; v < end; ++v) {
+                const auto vi = static_cast<std::int32_t>(v);
+                // The faces of v, then those of each neighbour (each neighbour once).
+                ring.clear();
+                std::size_t bound = faces_.row(v).size();
+                for (std::int32_t f : faces_.row(v))
+                    for (int j = 0; j < 3; ++j) {
+                        const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(j)];
+                        if (w != vi && std::find(ring.begin(), ring.end(), w) == ring.end())
+                            ring.push_back(w), bound += faces_.row(static_cast<std::size_t>(w)).size();
+                    }
+                // Every face is written, and kept (the end advances) only when new:
+                // no branch on the marks, which are as likely set as not.
+                const std::size_t first = out.size();
+                out.resize(first + bound);
+                std::int32_t* dst = out.data() + first;
+                std::size_t kept = 0;
+                const auto add = [&](std::int32_t f) {
+                    dst[kept] = f;
+                    kept += mark[static_cast<std::size_t>(f)] != vi;
+                    mark[static_cast<std::size_t>(f)] = vi;
+                };
+                for (std::int32_t f : faces_.row(v)) add(f);
+                for (std::int32_t w : ring)
+                    for (std::int32_t g : faces_.row(static_cast<std::size_t>(w))) add(g);
+                out.resize(first + kept);
+                count[v] = static_cast<std::int32_t>(kept);
+            }
+        });
+        two_ring_.offsets.assign(n + 1, 0);
+        for (std::size_t v = 0; v < n; ++v) two_ring_.offsets[v + 1] = two_ring_.offsets[v] + count[v];
+        two_ring_.items.clear();
+        two_ring_.items.reserve(static_cast<std::size_t>(two_ring_.offsets[n]));
+        for (const auto& part : items) two_ring_.items.insert(two_ring_.items.end(), part.begin(), part.end());
     }
 
     // Within `limit` of input face f. Most faces of a two-ring are ruled out by
