@@ -1,6 +1,7 @@
 #include "surface/patch_fit.hpp"
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 
 #include "mesh/vec.hpp"
@@ -53,8 +54,22 @@ template <int N>
 bool well_conditioned(const Eigen::Matrix<double, N, N>& m, const Eigen::LDLT<Eigen::Matrix<double, N, N>>& ldlt,
                       double trace, double limit) {
     if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
-        const Eigen::Matrix<double, N, N> inverse = ldlt.solve(Eigen::Matrix<double, N, N>::Identity());
-        const double inverse_trace = inverse.trace();
+        // m = P^T L D L^T P, so trace(m^-1) = sum_i |row i of L^-1|^2 / D_i
+        // (L^-1 by forward substitution: a general solve of the identity is slow at this size).
+        const auto& lu = ldlt.matrixLDLT();  // unit lower L below the diagonal, D on it
+        double inverse_trace = 0;
+        std::array<std::array<double, N>, N> y{};  // y[i] = row i of L^-1
+        for (int i = 0; i < N; ++i) {
+            y[i][i] = 1;
+            for (int j = 0; j < i; ++j) {
+                double sum = 0;
+                for (int k = j; k < i; ++k) sum -= lu(i, k) * y[k][j];
+                y[i][j] = sum;
+            }
+            double row2 = 0;
+            for (int j = 0; j <= i; ++j) row2 += y[i][j] * y[i][j];
+            inverse_trace += row2 / lu(i, i);
+        }
         if (std::isfinite(inverse_trace) && inverse_trace > 0 && 1.0 / (trace * inverse_trace) >= limit) return true;
     }
     return condition_of<N>(m) >= limit;
@@ -62,7 +77,7 @@ bool well_conditioned(const Eigen::Matrix<double, N, N>& m, const Eigen::LDLT<Ei
 
 }  // namespace
 
-QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSample> samples) {
+QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSample> samples, double enough) {
     const double inv_h = 1.0 / h;
     Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
     Eigen::Vector3d r = Eigen::Vector3d::Zero();
@@ -75,7 +90,13 @@ QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSamp
     QuadraticFit fit;
     const double top = m.trace();
     if (!(top > 0)) return fit;
-    fit.condition = condition_of<3>(m);
+    // lambda_max <= trace(m) and 1 / lambda_min <= trace(m^-1) (the adjugate's
+    // diagonal over the determinant): a lower bound of the condition, often enough.
+    const double det = m.determinant();
+    const double adjugate_trace = m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1) + m(0, 0) * m(2, 2) - m(0, 2) * m(2, 0) +
+                                  m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    const double bound = det > 0 && adjugate_trace > 0 ? det / (top * adjugate_trace) : 0.0;
+    fit.condition = std::isfinite(bound) && bound >= enough ? bound : condition_of<3>(m);
     m += 1e-10 * top * Eigen::Matrix3d::Identity();
     Eigen::Vector3d x = m.ldlt().solve(r);
     if (!x.allFinite()) x.setZero();

@@ -5,6 +5,7 @@
 // Coordinates are divided by the local edge length h, so conditioning and
 // thresholds are scale-free.
 #include <array>
+#include <limits>
 #include <span>
 
 #include "dmo/mesh.hpp"
@@ -23,14 +24,19 @@ Frame make_frame(const Vec3& origin, const Vec3& normal);
 
 struct QuadraticFit {
     std::array<double, 3> coeffs{};  ///< a, b, c (world units: w = a u^2 + b uv + c v^2)
-    double condition = 0;            ///< smallest / largest eigenvalue of the scaled normal matrix (0: none)
+    double condition = 0;            ///< smallest / largest eigenvalue of the scaled normal matrix (0: none),
+                                     ///< or a lower bound of it that reaches fit_quadratic's `enough`
 };
 
 /// Weighted least squares for a, b, c; a tiny ridge (1e-10 of the largest
 /// eigenvalue) keeps unconstrained directions at zero curvature, so too few or
 /// collinear samples degrade towards a plane instead of failing. Coefficients
 /// are capped at 2 / h in magnitude (folded input), keeping patches bounded.
-QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSample> samples);
+/// The condition is exact unless a cheap lower bound of it is already at
+/// least `enough` (callers that only compare it with a threshold skip the
+/// eigenvalues); the coefficients do not depend on `enough`.
+QuadraticFit fit_quadratic(const Frame& frame, double h, std::span<const FitSample> samples,
+                           double enough = std::numeric_limits<double>::infinity());
 
 /// Unit normal of the weighted 2-jet at the origin, or frame.normal when the fit
 /// is not well posed (fewer than 6 samples, condition below 1e-6, or a tilt of

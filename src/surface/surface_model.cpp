@@ -231,9 +231,9 @@ SurfaceModel::Patch SurfaceModel::fit_sector(std::size_t k, std::int32_t s, cons
     p.frame = make_frame(points_[k], fan_normal(k, w.faces));
     if (options.refine_normals) p.frame = make_frame(points_[k], jet_normal(p.frame, h, w.all));
     if (kind_[k] == SurfaceVertexKind::Smooth || options.sector_patches) {
-        QuadraticFit fit = fit_quadratic(p.frame, h, w.one);
+        QuadraticFit fit = fit_quadratic(p.frame, h, w.one, kPoorCondition);
         if (fit.condition < kPoorCondition && w.all.size() > w.one.size()) {
-            const QuadraticFit wider = fit_quadratic(p.frame, h, w.all);
+            const QuadraticFit wider = fit_quadratic(p.frame, h, w.all, std::nextafter(fit.condition, 1.0));
             if (wider.condition > fit.condition) fit = wider;
         }
         p.a = fit.coeffs[0];
