@@ -150,25 +150,79 @@ void TriangleDistance::build(std::int32_t slot, std::int32_t begin, std::int32_t
     nodes_[static_cast<std::size_t>(slot)] = n;
 }
 
+void TriangleDistance::consider(std::int32_t t, const Vec3& x, Hit& best) const {
+    const auto& q = tris_[static_cast<std::size_t>(t)];
+    double lower = 0;  // distance to the triangle's box: a cheap lower bound
+    for (int c = 0; c < 3; ++c) {
+        const double lo = std::min({q[0][c], q[1][c], q[2][c]}), hi = std::max({q[0][c], q[1][c], q[2][c]});
+        const double e = std::max({lo - x[c], 0.0, x[c] - hi});
+        lower += e * e;
+    }
+    if (lower >= best.dist2) return;
+    const Vec3 p = closest_point_on_triangle(x, q[0], q[1], q[2]);
+    const double d = norm2(x - p);
+    if (d < best.dist2) best = {d, ids_[static_cast<std::size_t>(t)], p};
+}
+
+bool TriangleDistance::candidates(std::int32_t face, const Vec3& a, const Vec3& b, const Vec3& c,
+                                  std::vector<std::int32_t>& out) const {
+    out.clear();
+    if (face < 0 || static_cast<std::size_t>(face) >= slot_of_.size() || slot_of_[static_cast<std::size_t>(face)] < 0) return false;
+    const std::int32_t own = slot_of_[static_cast<std::size_t>(face)];
+    const auto& q = tris_[static_cast<std::size_t>(own)];
+    double reach2 = 0;
+    for (const Vec3* corner : {&a, &b, &c}) reach2 = std::max(reach2, norm2(*corner - closest_point_on_triangle(*corner, q[0], q[1], q[2])));
+    if (!std::isfinite(reach2)) return false;
+    // A little above the largest corner distance: rounding must not drop a triangle at the limit.
+    reach2 = reach2 * (1 + 1e-9) + 1e-300;
+    Vec3 lo = a, hi = a;
+    for (const Vec3* corner : {&b, &c})
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], (*corner)[k]), hi[k] = std::max(hi[k], (*corner)[k]);
+    const auto gap2 = [&](const Vec3& l, const Vec3& h) {
+        double d = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double e = std::max({l[k] - hi[k], 0.0, lo[k] - h[k]});
+            d += e * e;
+        }
+        return d;
+    };
+    out.push_back(own);
+    std::int32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+        if (gap2(node.lo, node.hi) > reach2) continue;
+        if (node.left >= 0) {
+            stack[top++] = node.left;
+            stack[top++] = node.left + 1;
+            continue;
+        }
+        for (std::int32_t i = node.begin; i < node.end; ++i) {
+            if (i == own) continue;
+            const auto& t = tris_[static_cast<std::size_t>(i)];
+            Vec3 tl = t[0], th = t[0];
+            for (int j = 1; j < 3; ++j)
+                for (int k = 0; k < 3; ++k) tl[k] = std::min(tl[k], t[j][k]), th[k] = std::max(th[k], t[j][k]);
+            if (gap2(tl, th) <= reach2) out.push_back(i);
+        }
+    }
+    return true;
+}
+
+TriangleDistance::Hit TriangleDistance::closest_of(const Vec3& x, const std::vector<std::int32_t>& slots) const {
+    Hit best;
+    best.dist2 = kInf;
+    for (std::int32_t t : slots) consider(t, x, best);
+    return best;
+}
+
 TriangleDistance::Hit TriangleDistance::closest(const Vec3& x, std::int32_t hint) const {
     Hit best;
     best.dist2 = kInf;
     if (nodes_.empty()) return best;
-    auto consider = [&](std::int32_t t) {
-        const auto& q = tris_[static_cast<std::size_t>(t)];
-        double lower = 0;  // distance to the triangle's box: a cheap lower bound
-        for (int c = 0; c < 3; ++c) {
-            const double lo = std::min({q[0][c], q[1][c], q[2][c]}), hi = std::max({q[0][c], q[1][c], q[2][c]});
-            const double e = std::max({lo - x[c], 0.0, x[c] - hi});
-            lower += e * e;
-        }
-        if (lower >= best.dist2) return;
-        const Vec3 p = closest_point_on_triangle(x, q[0], q[1], q[2]);
-        const double d = norm2(x - p);
-        if (d < best.dist2) best = {d, ids_[static_cast<std::size_t>(t)], p};
-    };
     if (hint >= 0 && static_cast<std::size_t>(hint) < slot_of_.size() && slot_of_[static_cast<std::size_t>(hint)] >= 0)
-        consider(slot_of_[static_cast<std::size_t>(hint)]);
+        consider(slot_of_[static_cast<std::size_t>(hint)], x, best);
     // Depth-first, nearer child first; entries carry their box distance.
     std::pair<std::int32_t, double> stack[128];
     int top = 0;
@@ -178,7 +232,7 @@ TriangleDistance::Hit TriangleDistance::closest(const Vec3& x, std::int32_t hint
         if (box >= best.dist2) continue;
         const Node& node = nodes_[static_cast<std::size_t>(index)];
         if (node.left < 0) {
-            for (std::int32_t i = node.begin; i < node.end; ++i) consider(i);
+            for (std::int32_t i = node.begin; i < node.end; ++i) consider(i, x, best);
             continue;
         }
         const Node &l = nodes_[static_cast<std::size_t>(node.left)], &r = nodes_[static_cast<std::size_t>(node.left + 1)];
@@ -202,8 +256,11 @@ struct OneSided {
     std::size_t samples = 0;
 };
 
+// `twin`: the target's triangle f is the same face as tria's f (one surface
+// before and after vertex moves), so each face's samples search only the
+// target triangles that can be nearest to it (TriangleDistance::candidates).
 OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>& tria, const TriangleDistance& target,
-                   const DeviationOptions& options) {
+                   const DeviationOptions& options, bool twin) {
     OneSided out;
     const std::size_t faces = tria.size() / 3;
     std::vector<double> area(faces, 0.0);
@@ -231,6 +288,14 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
         first[f + 1] = first[f] + static_cast<std::size_t>(subdivision[f]) * static_cast<std::size_t>(subdivision[f]);
     }
     std::vector<double> dist(first[faces], 0.0), vertex_dist(pa.size(), 0.0);
+    // With twin faces a vertex is measured with the candidates of its first face.
+    std::vector<std::int32_t> owner;
+    if (twin) {
+        owner.assign(pa.size(), -1);
+        for (std::size_t f = faces; f-- > 0;)
+            if (subdivision[f] > 0)
+                for (int i = 0; i < 3; ++i) owner[static_cast<std::size_t>(tria[3 * f + static_cast<std::size_t>(i)])] = static_cast<std::int32_t>(f);
+    }
     const auto nf = static_cast<std::int64_t>(faces);
     const int threads = resolve_threads(options.threads);
 #pragma omp parallel num_threads(threads)
@@ -239,6 +304,7 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
         // distance found is the exact minimum whatever the hint, so results do not
         // depend on scheduling.
         std::int32_t hint = -1;
+        std::vector<std::int32_t> near;
 #pragma omp for schedule(dynamic, 256)
         for (std::int64_t fi = 0; fi < nf; ++fi) {
             const auto f = static_cast<std::size_t>(fi);
@@ -247,6 +313,12 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
             const std::int32_t* t = &tria[3 * f];
             const Vec3 &a = pa[static_cast<std::size_t>(t[0])], &b = pa[static_cast<std::size_t>(t[1])],
                        &c = pa[static_cast<std::size_t>(t[2])];
+            const bool local = twin && target.candidates(static_cast<std::int32_t>(f), a, b, c, near);
+            const auto measure = [&](const Vec3& x) {
+                const TriangleDistance::Hit hit = local ? target.closest_of(x, near) : target.closest(x, hint);
+                hint = hit.triangle;
+                return std::sqrt(hit.dist2);
+            };
             const Vec3 e1 = b - a, e2 = c - a;
             std::size_t s = first[f];
             // Centroids of the r^2 sub-triangles: (i + 1/3, j + 1/3) / r and (i + 2/3, j + 2/3) / r.
@@ -255,18 +327,21 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
                     for (int up = 0; up < 2; ++up) {
                         if (up == 1 && i + j > r - 2) continue;
                         const double off = up == 0 ? 1.0 / 3.0 : 2.0 / 3.0;
-                        const Vec3 x = a + ((i + off) / r) * e1 + ((j + off) / r) * e2;
-                        const TriangleDistance::Hit hit = target.closest(x, hint);
-                        hint = hit.triangle;
-                        dist[s++] = std::sqrt(hit.dist2);
+                        dist[s++] = measure(a + ((i + off) / r) * e1 + ((j + off) / r) * e2);
                     }
+            if (twin)
+                for (int k = 0; k < 3; ++k)
+                    if (owner[static_cast<std::size_t>(t[k])] == static_cast<std::int32_t>(f))
+                        vertex_dist[static_cast<std::size_t>(t[k])] = measure(pa[static_cast<std::size_t>(t[k])]);
         }
+        if (!twin) {
 #pragma omp for schedule(dynamic, 256)
-        for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(pa.size()); ++vi) {
-            if (!used[static_cast<std::size_t>(vi)]) continue;
-            const TriangleDistance::Hit hit = target.closest(pa[static_cast<std::size_t>(vi)], hint);
-            hint = hit.triangle;
-            vertex_dist[static_cast<std::size_t>(vi)] = std::sqrt(hit.dist2);
+            for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(pa.size()); ++vi) {
+                if (!used[static_cast<std::size_t>(vi)]) continue;
+                const TriangleDistance::Hit hit = target.closest(pa[static_cast<std::size_t>(vi)], hint);
+                hint = hit.triangle;
+                vertex_dist[static_cast<std::size_t>(vi)] = std::sqrt(hit.dist2);
+            }
         }
     }
     // Serial, ordered reduction: independent of the thread count.
@@ -299,7 +374,9 @@ SurfaceDeviation two_sided_distance(const std::vector<Vec3>& pa, const std::vect
         d.max_distance = d.mean_distance = d.max_a_to_b = d.max_b_to_a = d.mean_a_to_b = d.mean_b_to_a = d.rms_distance = kInf;
         return d;
     }
-    const OneSided ab = one_sided(pa, tria, to_b, options), ba = one_sided(pb, trib, to_a, options);
+    // The same triangles on both sides (one surface before and after moves): each face searches near its twin.
+    const bool twin = &tria == &trib || tria == trib;
+    const OneSided ab = one_sided(pa, tria, to_b, options, twin), ba = one_sided(pb, trib, to_a, options, twin);
     d.max_a_to_b = ab.max;
     d.max_b_to_a = ba.max;
     d.max_distance = std::max(ab.max, ba.max);

@@ -59,6 +59,16 @@ public:
     Hit closest(const Vec3& x, std::int32_t hint = -1) const;
     bool empty() const { return tris_.empty(); }
 
+    /// For queries on a triangle (a, b, c) that corresponds to this set's
+    /// triangle `face` (the same surface after small moves): the triangles that
+    /// can be nearest to any point of (a, b, c), `face` first, into `out`
+    /// (internal slots for closest_of). A point's distance to `face` is convex,
+    /// so it is largest at a corner; any nearer triangle lies within that of the
+    /// triangle's box. False when `face` was skipped (degenerate).
+    bool candidates(std::int32_t face, const Vec3& a, const Vec3& b, const Vec3& c, std::vector<std::int32_t>& out) const;
+    /// closest(x) when `slots` (from candidates()) holds every triangle that can be nearest to x.
+    Hit closest_of(const Vec3& x, const std::vector<std::int32_t>& slots) const;
+
 private:
     struct Node {
         Vec3 lo{}, hi{};
@@ -66,6 +76,7 @@ private:
         std::int32_t left = -1;           ///< children left, left + 1; -1 for a leaf
     };
     void build(std::int32_t slot, std::int32_t begin, std::int32_t end, int depth);
+    void consider(std::int32_t slot, const Vec3& x, Hit& best) const;
     std::vector<std::array<Vec3, 3>> tris_;  ///< corner positions of the kept triangles, in tree order
     std::vector<std::int32_t> ids_;          ///< input index per kept triangle
     std::vector<std::int32_t> slot_of_;      ///< input triangle -> kept index, -1 when skipped

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -119,6 +120,57 @@ TEST(Deviation, TriangleDistanceMatchesBruteForce) {
         EXPECT_EQ(hit.dist2, brute);
         EXPECT_EQ(norm2(hit.point - x), hit.dist2);
     }
+}
+
+// Points on a face of a moved copy: the face's candidates must hold the nearest
+// triangle (a thin shell folds the surface back over itself, so near triangles
+// are not always neighbours of the face).
+TEST(Deviation, TwinFaceCandidatesFindTheNearestTriangle) {
+    Surface s = test::icosphere(3);
+    const std::size_t base = s.points.size(), faces = s.triangles.size();
+    for (std::size_t v = 0; v < base; ++v) s.points.push_back(0.98 * s.points[v]);  // an inner shell, 2 % inside
+    for (std::size_t f = 0; f < faces; f += 3)
+        for (int k : {0, 2, 1}) s.triangles.push_back(s.triangles[f + static_cast<std::size_t>(k)] + static_cast<std::int32_t>(base));
+    Surface moved = s;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> jitter(-0.01, 0.01), bary(0.0, 1.0);
+    for (auto& p : moved.points) p = p + Vec3{jitter(rng), jitter(rng), jitter(rng)};
+    const TriangleDistance bvh(s.points, s.triangles);
+    std::vector<std::int32_t> near;
+    std::size_t beyond_neighbours = 0;
+    for (std::size_t f = 0; f < moved.triangles.size(); f += 3) {
+        const Vec3 &a = moved.points[static_cast<std::size_t>(moved.triangles[f])], &b = moved.points[static_cast<std::size_t>(moved.triangles[f + 1])],
+                   &c = moved.points[static_cast<std::size_t>(moved.triangles[f + 2])];
+        ASSERT_TRUE(bvh.candidates(static_cast<std::int32_t>(f / 3), a, b, c, near));
+        beyond_neighbours += near.size() > 13;
+        for (int i = 0; i < 4; ++i) {
+            double u = bary(rng), w = bary(rng);
+            if (u + w > 1) u = 1 - u, w = 1 - w;
+            const Vec3 x = a + u * (b - a) + w * (c - a);
+            EXPECT_EQ(bvh.closest_of(x, near).dist2, bvh.closest(x).dist2);
+        }
+    }
+    EXPECT_GT(beyond_neighbours, 0u);  // the shells are close enough to meet in some candidate sets
+    EXPECT_FALSE(bvh.candidates(-1, {}, {}, {}, near));
+}
+
+// The twin-face search (same triangles on both sides) gives what the general
+// search gives for the same surfaces with B's triangles listed in another order.
+TEST(Deviation, TwinFacesGiveTheGeneralResult) {
+    const Surface a = test::icosphere(3);
+    Surface b = a;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+    for (auto& p : b.points) p = p + Vec3{jitter(rng), jitter(rng), jitter(rng)};
+    std::vector<std::int32_t> reversed;  // the same faces, last first: not twins
+    for (std::size_t f = b.triangles.size(); f >= 3; f -= 3) reversed.insert(reversed.end(), b.triangles.begin() + static_cast<std::ptrdiff_t>(f) - 3, b.triangles.begin() + static_cast<std::ptrdiff_t>(f));
+    const SurfaceDeviation twin = deviation(a, b);
+    const SurfaceDeviation general = two_sided_distance(a.points, a.triangles, b.points, reversed);
+    EXPECT_EQ(twin.max_a_to_b, general.max_a_to_b);
+    EXPECT_EQ(twin.max_b_to_a, general.max_b_to_a);
+    EXPECT_NEAR(twin.mean_distance, general.mean_distance, 1e-15);  // summed in another order
+    EXPECT_EQ(twin.samples, general.samples);
+    EXPECT_GT(twin.max_distance, 0.01);
 }
 
 TEST(Deviation, VolumeAndArea) {
