@@ -89,6 +89,7 @@ public:
         std::vector<std::int32_t> face_ids;        ///< those faces
         std::vector<Vec3> neighbors;               ///< current positions of the distinct neighbours
         std::vector<std::int32_t> neighbor_ids;    ///< their indices
+        std::vector<std::array<std::int32_t, 2>> neighbor_faces;  ///< per neighbour: two faces of the edge to it (-1: none)
         struct Watch {
             Vec3 input;                            ///< the input position of the watched vertex
             double limit2 = 0;
@@ -105,6 +106,7 @@ public:
         fan.face_ids.clear();
         fan.neighbors.clear();
         fan.neighbor_ids.clear();
+        fan.neighbor_faces.clear();
         fan.watches.clear();
         fan.watch_faces.clear();
         const auto faces = faces_.row(static_cast<std::size_t>(v));
@@ -116,8 +118,11 @@ public:
             const std::int32_t a = triangles_[i + (slot + 1) % 3], b = triangles_[i + (slot + 2) % 3];
             fan.corners.push_back({current[a], current[b]});
             fan.face_ids.push_back(f);
-            for (std::int32_t w : {a, b})
-                if (std::find(ids.begin(), ids.end(), w) == ids.end()) ids.push_back(w), fan.neighbors.push_back(current[w]);
+            for (std::int32_t w : {a, b}) {
+                const auto at = static_cast<std::size_t>(std::find(ids.begin(), ids.end(), w) - ids.begin());
+                if (at == ids.size()) ids.push_back(w), fan.neighbors.push_back(current[w]), fan.neighbor_faces.push_back({f, -1});
+                else if (fan.neighbor_faces[at][1] < 0) fan.neighbor_faces[at][1] = f;
+            }
         }
         // The other direction of the distance: an input vertex w (v itself or a
         // neighbour) that lies within its tolerance of the current triangles
@@ -182,15 +187,19 @@ public:
         // near that segment is near one of its faces.
         const bool own = k == fan.vertex;
         const double limit2 = limit2_[static_cast<std::size_t>(k)];
+        const double limit = std::sqrt(limit2);
         for (std::size_t i = 0; i < fan.neighbors.size(); ++i) {
             const Vec3 mid = 0.5 * (x + fan.neighbors[i]);
-            if (own && segment_distance2(mid, points_[static_cast<std::size_t>(k)],
-                                         points_[static_cast<std::size_t>(fan.neighbor_ids[i])]) <= limit2)
-                continue;
+            if (own) {
+                // Or over one of the two input faces of that edge (a tangential move).
+                if (segment_distance2(mid, points_[static_cast<std::size_t>(k)], points_[static_cast<std::size_t>(fan.neighbor_ids[i])]) <= limit2)
+                    continue;
+                const auto& [f0, f1] = fan.neighbor_faces[i];
+                if (near_face(f0, mid, limit, limit2) || (f1 >= 0 && near_face(f1, mid, limit, limit2))) continue;
+            }
             if (!near(k, mid, hint)) return false;
         }
         // A centroid usually lies over the input face it replaces (when k is the vertex itself).
-        const double limit = std::sqrt(limit2);
         for (std::size_t j = 0; j < fan.corners.size(); ++j) {
             const Vec3 centroid = (1.0 / 3.0) * (x + fan.corners[j][0] + fan.corners[j][1]);
             if (own && near_face(fan.face_ids[j], centroid, limit, limit2)) continue;
