@@ -447,8 +447,9 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
                 // Symmetric sweeps: colours forward, then backward.
                 const auto& group = candidates[sweep % 2 == 1 ? gi : colors.size() - 1 - gi];
                 // Fine chunks: an update costs microseconds, a chunk claim nanoseconds, and the
-                // focused sweeps have only a few vertices per colour to share out.
-#pragma omp for schedule(dynamic, 4)
+                // focused sweeps have only a few vertices per colour to share out (one at a time).
+                const int chunk = group.size() < 512 ? 1 : 4;
+#pragma omp for schedule(dynamic, chunk)
                 for (std::int64_t i = 0; i < static_cast<std::int64_t>(group.size()); ++i) {
                     const std::int32_t v = group[static_cast<std::size_t>(i)];
                     if (!due(v)) continue;
