@@ -50,6 +50,16 @@ double cross2(double ax, double ay, double bx, double by) { return ax * by - ay 
 
 }  // namespace
 
+// Where every map of the model meets a patch: (u, v) of the offset in the
+// patch's frame, w = a u^2 + b uv + c v^2, and the point origin + u t1 + v t2
+// + w n. Inlined into the vectorised loops, which then still vectorise.
+[[gnu::always_inline]] inline void SurfaceModel::point_above(const Patch& p, const double (&e)[3], double (&out)[3]) {
+    const Frame& f = p.frame;
+    const double u = e[0] * f.t1[0] + e[1] * f.t1[1] + e[2] * f.t1[2], v = e[0] * f.t2[0] + e[1] * f.t2[1] + e[2] * f.t2[2];
+    const double w = p.a * u * u + p.b * u * v + p.c * v * v;
+    for (int c = 0; c < 3; ++c) out[c] = f.origin[c] + (u * f.t1[c] + v * f.t2[c] + w * f.normal[c]);
+}
+
 SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> triangles, const SurfaceModelOptions& options,
                            std::vector<std::int32_t> user_feature_edges, std::vector<std::int32_t> user_corners)
     : points_(std::move(points)), triangles_(std::move(triangles)) {
@@ -420,13 +430,10 @@ std::array<double, 2> SurfaceModel::parameters(std::int32_t k, const Vec3& x) co
 
 // The point of patch p vertically (along its normal) above or below x.
 Vec3 SurfaceModel::patch_point(const Patch& p, const Vec3& x) const {
-    const Frame& f = p.frame;
-    const Vec3 d = x - f.origin;
-    const double u = dot(d, f.t1), v = dot(d, f.t2);
-    const double w = p.a * u * u + p.b * u * v + p.c * v * v;
-    Vec3 r;
-    for (int c = 0; c < 3; ++c) r[c] = f.origin[c] + (u * f.t1[c] + v * f.t2[c] + w * f.normal[c]);
-    return r;
+    const double e[3] = {x[0] - p.frame.origin[0], x[1] - p.frame.origin[1], x[2] - p.frame.origin[2]};
+    double r[3];
+    point_above(p, e, r);
+    return {r[0], r[1], r[2]};
 }
 
 Vec3 SurfaceModel::patch_normal(const Patch& p, const Vec3& x) const {
@@ -522,9 +529,9 @@ void SurfaceModel::surface_points(std::int32_t k, const double* us, const double
         double q[3];
         for (int c = 0; c < 3; ++c) q[c] = f.origin[c] + (us[i] * f.t1[c] + vs[i] * f.t2[c]);
         const double d[3] = {q[0] - f.origin[0], q[1] - f.origin[1], q[2] - f.origin[2]};
-        const double u = d[0] * f.t1[0] + d[1] * f.t1[1] + d[2] * f.t1[2], v = d[0] * f.t2[0] + d[1] * f.t2[1] + d[2] * f.t2[2];
-        const double w = own.a * u * u + own.b * u * v + own.c * v * v;
-        for (int c = 0; c < 3; ++c) x[c][i] = f.origin[c] + (u * f.t1[c] + v * f.t2[c] + w * f.normal[c]);
+        double r[3];
+        point_above(own, d, r);
+        for (int c = 0; c < 3; ++c) x[c][i] = r[c];
         for (int c = 0; c < 3; ++c) sum[c][i] = 0;
         weights[i] = 0;
         at_vertex[i] = false;
@@ -547,10 +554,9 @@ void SurfaceModel::surface_points(std::int32_t k, const double* us, const double
             const double e[3] = {x[0][i] - g.origin[0], x[1][i] - g.origin[1], x[2][i] - g.origin[2]};
             const double d2 = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) * inv_h2;
             const double wt = 1.0 / (d2 + kBlendEps);
-            const double u = e[0] * g.t1[0] + e[1] * g.t1[1] + e[2] * g.t1[2], v = e[0] * g.t2[0] + e[1] * g.t2[1] + e[2] * g.t2[2];
-            const double w = p.a * u * u + p.b * u * v + p.c * v * v;
-            for (int c = 0; c < 3; ++c)
-                sum[c][i] = sum[c][i] + wt * ((g.origin[c] + (u * g.t1[c] + v * g.t2[c] + w * g.normal[c])) - x[c][i]);
+            double r[3];
+            point_above(p, e, r);
+            for (int c = 0; c < 3; ++c) sum[c][i] = sum[c][i] + wt * (r[c] - x[c][i]);
             weights[i] += wt;
         }
     }
@@ -575,22 +581,16 @@ void SurfaceModel::patch_surface_grid(std::int32_t k, const double* us, int nu, 
     // point, inlined with the same operations, over a whole row at once.
     const Patch& p = patches_[static_cast<std::size_t>(patch_begin_[ks])];
     const Frame& f = p.frame;
-    const double ox = f.origin[0], oy = f.origin[1], oz = f.origin[2];
-    const double t1x = f.t1[0], t1y = f.t1[1], t1z = f.t1[2], t2x = f.t2[0], t2y = f.t2[1], t2z = f.t2[2];
-    const double nx = f.normal[0], ny = f.normal[1], nz = f.normal[2];
     for (int i = 0; i < nu; ++i) {
         const double u = us[i];
         Vec3* row = out + static_cast<std::ptrdiff_t>(i) * nv;
 #pragma omp simd
         for (int j = 0; j < nv; ++j) {
             const double v = vs[j];
-            const double dx = (ox + (u * t1x + v * t2x)) - ox, dy = (oy + (u * t1y + v * t2y)) - oy,
-                         dz = (oz + (u * t1z + v * t2z)) - oz;
-            const double pu = dx * t1x + dy * t1y + dz * t1z, pv = dx * t2x + dy * t2y + dz * t2z;
-            const double w = p.a * pu * pu + p.b * pu * pv + p.c * pv * pv;
-            row[j][0] = ox + (pu * t1x + pv * t2x + w * nx);
-            row[j][1] = oy + (pu * t1y + pv * t2y + w * ny);
-            row[j][2] = oz + (pu * t1z + pv * t2z + w * nz);
+            double d[3], r[3];
+            for (int c = 0; c < 3; ++c) d[c] = (f.origin[c] + (u * f.t1[c] + v * f.t2[c])) - f.origin[c];
+            point_above(p, d, r);
+            for (int c = 0; c < 3; ++c) row[j][c] = r[c];
         }
     }
 }

@@ -220,6 +220,9 @@ private:
     struct CurveCoeffs {
         Vec3 tangent{}, half_curv{};  ///< q(t) = o + t * tangent + t^2 * half_curv
     };
+    /// The point of patch p above the point at offset e from its frame's origin:
+    /// one formula for the one-point maps and the vectorised loops (surface_model.cpp).
+    static void point_above(const Patch& p, const double (&e)[3], double (&out)[3]);
 
     // Construction steps (surface_model.cpp / surface_features.cpp).
     void orient_faces();
