@@ -36,9 +36,11 @@ while [ $# -gt 0 ]; do
 done
 parse_common_args '2,18p' ${ARGS[@]+"${ARGS[@]}"}
 TETS=(cube_tet.msh sphere5k_tet.msh flat-tet-sphere.vtk tire.vtk hand_tet.mesh armadillo13k_tet.msh
-      box3d_tet_jigsaw.msh bunny_tet_jigsaw.msh house2.node)
+      box3d_tet_jigsaw.msh bunny_tet_jigsaw.msh house2.node bunny_tet.mesh screw_tet.msh)
 OTHERS=(rocker-arm.off fandisk_aimatshape.off joint.obj input_wheel.off fandisk_jigsaw.msh elephant.obj
-        fertility.off stanford-bunny.off annulus_jittered.off transition4to1.off lquad_jittered.off)
+        fertility.off stanford-bunny.off armadillo.obj camelhead.off face.obj hemisphere.off
+        max-planck-decimated.obj wheel_jigsaw.msh piece_jigsaw.msh
+        annulus_jittered.off transition4to1.off lquad_jittered.off)
 [ ${#LIST[@]} -gt 0 ] || LIST=("${TETS[@]}" "${OTHERS[@]}")
 [ -x "$PY" ] || PY=python3
 find_dmo
