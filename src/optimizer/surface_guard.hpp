@@ -20,7 +20,6 @@
 #include "geometry/point_triangle.hpp"
 #include "mesh/topology.hpp"
 #include "parallel/thread_count.hpp"
-#include "parallel/vertex_chunks.hpp"
 
 namespace dmo {
 
@@ -75,7 +74,7 @@ public:
             const double limit = std::min(tolerance_ * h, cap);
             limit2_[v] = limit * limit;
         }
-        build_two_rings(workers);
+        build_two_rings();
     }
 
     /// What judging the candidates of one vertex update needs, gathered once
@@ -230,50 +229,41 @@ public:
 private:
     // Per vertex: the faces of its two-ring, each once, its own faces first
     // (where an admissible point is found soonest).
-    // Vertex chunks in parallel, each into its own list, concatenated in vertex
-    // order: the same rings for any thread count.
-    void build_two_rings(int workers) {
+    // Serial: in parallel, each thread's fresh buffers cost more page faults
+    // than the work they share (measured on small meshes, one run per process).
+    void build_two_rings() {
         const std::size_t n = points_.size();
-        std::vector<std::vector<std::int32_t>> items(static_cast<std::size_t>(workers));
-        std::vector<std::int32_t> count(n, 0);
-        for_vertex_chunks(n, workers, [&](std::size_t begin, std::size_t end, int chunk) {
-            std::vector<std::int32_t> mark(triangles_.size() / 3, -1);
-            std::vector<std::int32_t>& out = items[static_cast<std::size_t>(chunk)];
-            std::vector<std::int32_t> ring;
-            for (std::size_t v = begin; v < end; ++v) {
-                const auto vi = static_cast<std::int32_t>(v);
-                // The faces of v, then those of each neighbour (each neighbour once).
-                ring.clear();
-                std::size_t bound = faces_.row(v).size();
-                for (std::int32_t f : faces_.row(v))
-                    for (int j = 0; j < 3; ++j) {
-                        const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(j)];
-                        if (w != vi && std::find(ring.begin(), ring.end(), w) == ring.end())
-                            ring.push_back(w), bound += faces_.row(static_cast<std::size_t>(w)).size();
-                    }
-                // Every face is written, and kept (the end advances) only when new:
-                // no branch on the marks, which are as likely set as not.
-                const std::size_t first = out.size();
-                out.resize(first + bound);
-                std::int32_t* dst = out.data() + first;
-                std::size_t kept = 0;
-                const auto add = [&](std::int32_t f) {
-                    dst[kept] = f;
-                    kept += mark[static_cast<std::size_t>(f)] != vi;
-                    mark[static_cast<std::size_t>(f)] = vi;
-                };
-                for (std::int32_t f : faces_.row(v)) add(f);
-                for (std::int32_t w : ring)
-                    for (std::int32_t g : faces_.row(static_cast<std::size_t>(w))) add(g);
-                out.resize(first + kept);
-                count[v] = static_cast<std::int32_t>(kept);
-            }
-        });
+        std::vector<std::int32_t> mark(triangles_.size() / 3, -1), ring;
         two_ring_.offsets.assign(n + 1, 0);
-        for (std::size_t v = 0; v < n; ++v) two_ring_.offsets[v + 1] = two_ring_.offsets[v] + count[v];
         two_ring_.items.clear();
-        two_ring_.items.reserve(static_cast<std::size_t>(two_ring_.offsets[n]));
-        for (const auto& part : items) two_ring_.items.insert(two_ring_.items.end(), part.begin(), part.end());
+        for (std::size_t v = 0; v < n; ++v) {
+            const auto vi = static_cast<std::int32_t>(v);
+            // The faces of v, then those of each neighbour (each neighbour once).
+            ring.clear();
+            std::size_t bound = faces_.row(v).size();
+            for (std::int32_t f : faces_.row(v))
+                for (int j = 0; j < 3; ++j) {
+                    const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(j)];
+                    if (w != vi && std::find(ring.begin(), ring.end(), w) == ring.end())
+                        ring.push_back(w), bound += faces_.row(static_cast<std::size_t>(w)).size();
+                }
+            // Every face is written, and kept (the end advances) only when new:
+            // no branch on the marks, which are as likely set as not.
+            const std::size_t first = two_ring_.items.size();
+            two_ring_.items.resize(first + bound);
+            std::int32_t* dst = two_ring_.items.data() + first;
+            std::size_t kept = 0;
+            const auto add = [&](std::int32_t f) {
+                dst[kept] = f;
+                kept += mark[static_cast<std::size_t>(f)] != vi;
+                mark[static_cast<std::size_t>(f)] = vi;
+            };
+            for (std::int32_t f : faces_.row(v)) add(f);
+            for (std::int32_t w : ring)
+                for (std::int32_t g : faces_.row(static_cast<std::size_t>(w))) add(g);
+            two_ring_.items.resize(first + kept);
+            two_ring_.offsets[v + 1] = static_cast<std::int32_t>(first + kept);
+        }
     }
 
     // Within `limit` of input face f. Most faces of a two-ring are ruled out by
