@@ -89,18 +89,30 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
                         fill[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)])]++)] =
                         static_cast<std::int32_t>(f);
     }
-    std::vector<std::int32_t> ring;
-    for (std::size_t v = 0; v < n; ++v) {
-        ring.clear();
-        for (std::int32_t f : vertex_faces_.row(v))
-            for (int i = 0; i < 3; ++i) {
-                const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
-                if (w != static_cast<std::int32_t>(v)) ring.push_back(w);
-            }
-        std::sort(ring.begin(), ring.end());
-        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-        vertex_neighbors_.items.insert(vertex_neighbors_.items.end(), ring.begin(), ring.end());
-        vertex_neighbors_.offsets.push_back(static_cast<std::int32_t>(vertex_neighbors_.items.size()));
+    // One-rings: each corner is written and kept (the end advances) only when
+    // new for v (no branch on the marks), then the few kept are sorted.
+    vertex_neighbors_.items.resize(2 * static_cast<std::size_t>(vertex_faces_.offsets[n]) + 1);  // + 1: the last write may be past the last kept
+    vertex_neighbors_.offsets.assign(n + 1, 0);
+    {
+        std::vector<std::int32_t> seen(n, -1);
+        std::size_t end = 0;
+        for (std::size_t v = 0; v < n; ++v) {
+            const auto vi = static_cast<std::int32_t>(v);
+            std::int32_t* ring = vertex_neighbors_.items.data() + end;
+            std::size_t kept = 0;
+            seen[v] = vi;
+            for (std::int32_t f : vertex_faces_.row(v))
+                for (int i = 0; i < 3; ++i) {
+                    const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
+                    ring[kept] = w;
+                    kept += seen[static_cast<std::size_t>(w)] != vi;
+                    seen[static_cast<std::size_t>(w)] = vi;
+                }
+            std::sort(ring, ring + kept);
+            end += kept;
+            vertex_neighbors_.offsets[v + 1] = static_cast<std::int32_t>(end);
+        }
+        vertex_neighbors_.items.resize(end);
     }
 
     build_edges();
