@@ -23,11 +23,15 @@ public:
     KdTree(const std::vector<Vec3>& points, std::vector<std::int32_t> members) : ids_(std::move(members)) {
         std::sort(ids_.begin(), ids_.end());
         if (ids_.empty()) return;
+        // Built on (position, index) pairs side by side: the partitions read
+        // contiguous memory instead of gathering positions through the indices.
+        std::vector<Member> work(ids_.size());
+        for (std::size_t j = 0; j < ids_.size(); ++j) work[j] = {points[static_cast<std::size_t>(ids_[j])], ids_[j]};
         nodes_.reserve(4 * ids_.size() / kLeaf + 2);
         nodes_.emplace_back();
-        build(points, 0, 0, static_cast<std::int32_t>(ids_.size()), 0);
-        pts_.reserve(ids_.size());
-        for (std::int32_t i : ids_) pts_.push_back(points[static_cast<std::size_t>(i)]);
+        build(work, 0, 0, static_cast<std::int32_t>(ids_.size()), 0);
+        pts_.resize(work.size());
+        for (std::size_t j = 0; j < work.size(); ++j) pts_[j] = work[j].p, ids_[j] = work[j].id;
     }
 
     bool empty() const { return ids_.empty(); }
@@ -97,15 +101,20 @@ private:
         return d;
     }
 
-    // Fills node `slot` for ids_[begin, end). The median split orders ties by
+    struct Member {
+        Vec3 p;
+        std::int32_t id;
+    };
+
+    // Fills node `slot` for work[begin, end). The median split orders ties by
     // index, so the layout depends only on the input.
-    void build(const std::vector<Vec3>& points, std::int32_t slot, std::int32_t begin, std::int32_t end, int depth) {
+    void build(std::vector<Member>& work, std::int32_t slot, std::int32_t begin, std::int32_t end, int depth) {
         Node n;
         n.begin = begin;
         n.end = end;
-        n.lo = n.hi = points[static_cast<std::size_t>(ids_[static_cast<std::size_t>(begin)])];
+        n.lo = n.hi = work[static_cast<std::size_t>(begin)].p;
         for (std::int32_t j = begin; j < end; ++j) {
-            const Vec3& p = points[static_cast<std::size_t>(ids_[static_cast<std::size_t>(j)])];
+            const Vec3& p = work[static_cast<std::size_t>(j)].p;
             for (int c = 0; c < 3; ++c) n.lo[c] = std::min(n.lo[c], p[c]), n.hi[c] = std::max(n.hi[c], p[c]);
         }
         if (end - begin > kLeaf && depth < 60) {
@@ -113,18 +122,17 @@ private:
             for (int c = 1; c < 3; ++c)
                 if (n.hi[c] - n.lo[c] > n.hi[axis] - n.lo[axis]) axis = c;
             const std::int32_t mid = begin + (end - begin) / 2;
-            auto less = [&](std::int32_t a, std::int32_t b) {
-                const double pa = points[static_cast<std::size_t>(a)][axis], pb = points[static_cast<std::size_t>(b)][axis];
-                return pa < pb || (pa == pb && a < b);
+            auto less = [axis](const Member& a, const Member& b) {
+                return a.p[axis] < b.p[axis] || (a.p[axis] == b.p[axis] && a.id < b.id);
             };
-            std::nth_element(ids_.begin() + begin, ids_.begin() + mid, ids_.begin() + end, less);
+            std::nth_element(work.begin() + begin, work.begin() + mid, work.begin() + end, less);
             n.axis = axis;
-            n.split = points[static_cast<std::size_t>(ids_[static_cast<std::size_t>(mid)])][axis];
+            n.split = work[static_cast<std::size_t>(mid)].p[axis];
             n.left = static_cast<std::int32_t>(nodes_.size());  // children are adjacent
             nodes_.emplace_back();
             nodes_.emplace_back();
-            build(points, n.left, begin, mid, depth + 1);
-            build(points, n.left + 1, mid, end, depth + 1);
+            build(work, n.left, begin, mid, depth + 1);
+            build(work, n.left + 1, mid, end, depth + 1);
         }
         nodes_[static_cast<std::size_t>(slot)] = n;
     }

@@ -314,6 +314,10 @@ void SurfaceModel::build_blend_sets() {
                     for (int corner = 0; corner < 3; ++corner) {
                         const auto j = static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(corner)]);
                         if (j == k) continue;
+                        if (sector_count_[j] == 1) {  // one patch holds every face of j
+                            set.push_back(patch_begin_[j]);
+                            continue;
+                        }
                         const auto rj = vertex_faces_.row(j);
                         const auto slot = static_cast<std::size_t>(std::lower_bound(rj.begin(), rj.end(), row[i]) - rj.begin());
                         set.push_back(patch_begin_[j] + slot_sector_[static_cast<std::size_t>(vertex_faces_.offsets[j]) + slot]);
