@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <type_traits>
 
 #include "dmo/error.hpp"
 #include "dmo/quality.hpp"
@@ -193,7 +194,9 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
             const auto uv = c.model->parameters(line.k, line.origin);
             line.normal = c.model->surface_normal(line.k, uv[0], uv[1]);
             line.reach = c.guard->limit(line.k) * 2.0;  // with the default initial scale 0.5, the first grid spans the guard's band
-            eval.gather(c.topology, c.mesh.points, v, line.normal, normals(c));
+            // The fast tet evaluator does not use the normal: unmoved, its gathered one-ring still holds.
+            constexpr bool normal_free = std::is_same_v<Evaluator, FastMeanRatioEvaluator<ElementType::Tetrahedron>>;
+            if (moved || !normal_free) eval.gather(c.topology, c.mesh.points, v, line.normal, normals(c));
             const auto rn = search_vertex(line, eval, c.search, scratch);
             move += accept(c, v, rn, eval);
         }
