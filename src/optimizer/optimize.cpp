@@ -172,10 +172,13 @@ template <class Evaluator>
 double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch& u) {
     SearchScratch& scratch = u.search;
     const VertexRole role = c.roles.role[v];
+    // The fast tet evaluator does not use the reference normal (no need to estimate one for it).
+    constexpr bool normal_free = std::is_same_v<Evaluator, FastMeanRatioEvaluator<ElementType::Tetrahedron>>;
     if (role == VertexRole::Surface && !c.options.surface) {
         c.guard->prepare(v, c.mesh.points, u.fan);
         const EstimatedSurfaceSpace space = estimated_surface_space(c, v, u.fan);
-        eval.gather(c.topology, c.mesh.points, v, c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
+        eval.gather(c.topology, c.mesh.points, v,
+                    normal_free ? c.frame.normal : c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
         const bool moved = moves(c, r, eval);
         if (moved) c.nearest[v] = c.model->nearest_original(r.position, space.k);
@@ -194,8 +197,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
             const auto uv = c.model->parameters(line.k, line.origin);
             line.normal = c.model->surface_normal(line.k, uv[0], uv[1]);
             line.reach = c.guard->limit(line.k) * 2.0;  // with the default initial scale 0.5, the first grid spans the guard's band
-            // The fast tet evaluator does not use the normal: unmoved, its gathered one-ring still holds.
-            constexpr bool normal_free = std::is_same_v<Evaluator, FastMeanRatioEvaluator<ElementType::Tetrahedron>>;
+            // Unmoved, the fast tet evaluator's one-ring still holds.
             if (moved || !normal_free) eval.gather(c.topology, c.mesh.points, v, line.normal, normals(c));
             const auto rn = search_vertex(line, eval, c.search, scratch);
             move += accept(c, v, rn, eval);
