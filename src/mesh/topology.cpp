@@ -83,8 +83,10 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
                                          [&](std::size_t begin, std::size_t end, int chunk) {
         Found& out = found[static_cast<std::size_t>(chunk)];
         std::array<std::array<std::int32_t, 3>, 4> local{};
-        std::vector<Entry> bucket;
+        std::vector<Entry> bucket, single;
         std::vector<std::int32_t> seen(vertex_count, -1);  // seen[w] == v: w already listed for v
+        std::vector<std::int32_t> slot(vertex_count, 0);   // slot[w]: w's place in v's sorted one-ring
+        std::vector<std::uint8_t> uses;                     // per pair of ring places: elements with that facet (up to 3)
         for (std::size_t v = begin; v < end; ++v) {
             const auto vi = static_cast<std::int32_t>(v);
             bucket.clear();
@@ -137,6 +139,37 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
             out.neighbors.resize(first + kept);
             std::sort(out.neighbors.begin() + static_cast<std::ptrdiff_t>(first), out.neighbors.end());
             neighbor_count[v] = static_cast<std::int32_t>(out.neighbors.size() - first);
+            // Facets counted by the ring places of their other vertices (no sort of
+            // the whole list): those used once are boundary, listed in key order as
+            // the sort below would; a vertex with a facet used more often takes the sort.
+            const std::size_t degree = kept;
+            const std::size_t cells = facet_nodes == 3 ? degree * degree : degree;
+            if (uses.size() < cells) uses.resize(cells, 0);
+            for (std::size_t i = 0; i < degree; ++i) slot[static_cast<std::size_t>(dst[i])] = static_cast<std::int32_t>(i);
+            const auto cell = [&](const Entry& x) {
+                const auto a = static_cast<std::size_t>(slot[static_cast<std::size_t>(x.key >> 32)]);
+                return facet_nodes == 3 ? a * degree + static_cast<std::size_t>(slot[static_cast<std::size_t>(x.key & 0xffffffffu)]) : a;
+            };
+            bool shared_more = false;
+            for (const Entry& x : bucket) {
+                std::uint8_t& u = uses[cell(x)];
+                u = static_cast<std::uint8_t>(u + (u < 3));
+                shared_more = shared_more || u > 2;
+            }
+            if (!shared_more) {
+                single.clear();
+                for (const Entry& x : bucket)
+                    if (uses[cell(x)] == 1) single.push_back(x);
+                for (const Entry& x : bucket) uses[cell(x)] = 0;
+                std::sort(single.begin(), single.end());
+                for (const Entry& x : single) {
+                    element_facets(type, &t.elements[static_cast<std::size_t>(x.element) * t.nodes], local);
+                    const auto& oriented = local[x.facet];
+                    out.boundary.insert(out.boundary.end(), oriented.begin(), oriented.begin() + facet_nodes);
+                }
+                continue;
+            }
+            for (const Entry& x : bucket) uses[cell(x)] = 0;
             std::sort(bucket.begin(), bucket.end());
             for (std::size_t i = 0; i < bucket.size();) {
                 std::size_t j = i + 1;
