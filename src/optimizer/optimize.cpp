@@ -418,13 +418,13 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         const auto sweep_start = std::chrono::steady_clock::now();
         SweepRecord rec;
         rec.sweep = sweep;
-        // Vertices due at the start of the sweep (more become due as their
-        // neighbours move); a vertex left out by the focus stays active.
-        const auto due = [&](std::int32_t v) {
-            return (!options.active_set || active[v].load(std::memory_order_relaxed)) && vertex_q[v] < focus_below;
+        // A vertex is due when it is inside the focus band (fixed for the sweep) and
+        // active; a vertex left out by the focus stays active.
+        const auto is_active = [&](std::int32_t v) {
+            return !options.active_set || active[static_cast<std::size_t>(v)].load(std::memory_order_relaxed);
         };
-        // Each colour's vertices inside the focus band (fixed for the sweep); whether
-        // one is active is asked when it is reached, as earlier colours may wake it.
+        // Each colour's vertices inside the focus band; whether one is active is
+        // asked when it is reached, as earlier colours may wake it.
         std::size_t due_at_start = 0;
         for (std::size_t gi = 0; gi < colors.size(); ++gi) {
             auto& list = candidates[gi];
@@ -432,7 +432,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             for (std::int32_t v : colors[gi])
                 if (vertex_q[static_cast<std::size_t>(v)] < focus_below) {
                     list.push_back(v);
-                    due_at_start += !options.active_set || active[static_cast<std::size_t>(v)].load(std::memory_order_relaxed);
+                    due_at_start += is_active(v);
                 }
         }
         std::size_t updates = 0, moved = 0;
@@ -457,7 +457,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
 #pragma omp for schedule(dynamic, chunk)
                 for (std::int64_t i = 0; i < static_cast<std::int64_t>(group.size()); ++i) {
                     const std::int32_t v = group[static_cast<std::size_t>(i)];
-                    if (!due(v)) continue;
+                    if (!is_active(v)) continue;
                     active[v].store(0, std::memory_order_relaxed);
                     ++updates;
                     const double move = fast == ElementType::Tetrahedron ? update_vertex(c, v, fast_tet, scratch)

@@ -30,6 +30,11 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
     return a + std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) * ab;
 }
 
+// Axis-aligned box of a triangle's corners.
+void triangle_box(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& lo, Vec3& hi) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min({a[k], b[k], c[k]}), hi[k] = std::max({a[k], b[k], c[k]});
+}
+
 double box_dist2(const Vec3& lo, const Vec3& hi, const Vec3& x) {
     double d = 0;
     for (int c = 0; c < 3; ++c) {
@@ -152,13 +157,9 @@ void TriangleDistance::build(std::int32_t slot, std::int32_t begin, std::int32_t
 
 void TriangleDistance::consider(std::int32_t t, const Vec3& x, Hit& best) const {
     const auto& q = tris_[static_cast<std::size_t>(t)];
-    double lower = 0;  // distance to the triangle's box: a cheap lower bound
-    for (int c = 0; c < 3; ++c) {
-        const double lo = std::min({q[0][c], q[1][c], q[2][c]}), hi = std::max({q[0][c], q[1][c], q[2][c]});
-        const double e = std::max({lo - x[c], 0.0, x[c] - hi});
-        lower += e * e;
-    }
-    if (lower >= best.dist2) return;
+    Vec3 lo, hi;
+    triangle_box(q[0], q[1], q[2], lo, hi);
+    if (box_dist2(lo, hi, x) >= best.dist2) return;  // the distance to the triangle's box: a cheap lower bound
     const Vec3 p = closest_point_on_triangle(x, q[0], q[1], q[2]);
     const double d = norm2(x - p);
     if (d < best.dist2) best = {d, ids_[static_cast<std::size_t>(t)], p};
@@ -175,9 +176,8 @@ bool TriangleDistance::candidates(std::int32_t face, const Vec3& a, const Vec3& 
     if (!std::isfinite(reach2)) return false;
     // A little above the largest corner distance: rounding must not drop a triangle at the limit.
     reach2 = reach2 * (1 + 1e-9) + 1e-300;
-    Vec3 lo = a, hi = a;
-    for (const Vec3* corner : {&b, &c})
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], (*corner)[k]), hi[k] = std::max(hi[k], (*corner)[k]);
+    Vec3 lo, hi;
+    triangle_box(a, b, c, lo, hi);
     const auto gap2 = [&](const Vec3& l, const Vec3& h) {
         double d = 0;
         for (int k = 0; k < 3; ++k) {
@@ -201,9 +201,8 @@ bool TriangleDistance::candidates(std::int32_t face, const Vec3& a, const Vec3& 
         for (std::int32_t i = node.begin; i < node.end; ++i) {
             if (i == own) continue;
             const auto& t = tris_[static_cast<std::size_t>(i)];
-            Vec3 tl = t[0], th = t[0];
-            for (int j = 1; j < 3; ++j)
-                for (int k = 0; k < 3; ++k) tl[k] = std::min(tl[k], t[j][k]), th[k] = std::max(th[k], t[j][k]);
+            Vec3 tl, th;
+            triangle_box(t[0], t[1], t[2], tl, th);
             if (gap2(tl, th) <= reach2) out.push_back(i);
         }
     }
