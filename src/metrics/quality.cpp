@@ -1,6 +1,7 @@
 #include "dmo/quality.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -14,20 +15,50 @@ QualityStats summarize(std::span<const double> q, int bins) {
     s.count = q.size();
     s.histogram.assign(static_cast<std::size_t>(std::max(bins, 1)), 0);
     if (q.empty()) return s;
-    std::vector<double> sorted(q.begin(), q.end());
-    std::sort(sorted.begin(), sorted.end());
-    s.min = sorted.front();
-    s.max = sorted.back();
-    s.mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
-    for (int p : {1, 5, 25, 50, 75, 95, 99}) {
-        const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(sorted.size())));
-        s.percentiles.emplace_back(p, sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1]);
-    }
+    // Min, max, mean, histogram and inverted count in one pass (input order).
     const double nbins = static_cast<double>(s.histogram.size());
-    for (double v : sorted) {
+    s.min = s.max = q.front();
+    double sum = 0;
+    for (double v : q) {
+        s.min = std::min(s.min, v);
+        s.max = std::max(s.max, v);
+        sum += v;
         if (v <= 0) ++s.inverted;
         const double bin = std::floor(std::clamp(v, 0.0, 1.0) * nbins);
         ++s.histogram[std::min(static_cast<std::size_t>(bin), s.histogram.size() - 1)];
+    }
+    s.mean = sum / static_cast<double>(q.size());
+    // Percentiles (nearest rank) without a sort: the values are counted into
+    // fine buckets over [0, 1] (a bucket never decreases with the value; values
+    // outside go to the end buckets), and each rank is selected among the
+    // values of its bucket only.
+    constexpr std::size_t kBuckets = 4096;
+    const auto bucket_of = [](double v) -> std::size_t {
+        if (!(v > 0)) return 0;  // also NaN
+        if (v >= 1) return kBuckets - 1;
+        return static_cast<std::size_t>(v * static_cast<double>(kBuckets - 1));
+    };
+    std::vector<std::size_t> below(kBuckets + 1, 0);  // below[b]: values in buckets < b
+    for (double v : q) ++below[bucket_of(v) + 1];
+    for (std::size_t b = 0; b < kBuckets; ++b) below[b + 1] += below[b];
+    const int ps[] = {1, 5, 25, 50, 75, 95, 99};
+    std::array<std::size_t, 7> rank{}, bucket{};
+    std::array<std::vector<double>, 7> values;  // per percentile: the values of its bucket (shared buckets filled once)
+    std::array<int, kBuckets> slot;
+    slot.fill(-1);
+    for (std::size_t i = 0; i < rank.size(); ++i) {
+        rank[i] = std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(ps[i] / 100.0 * static_cast<double>(q.size()))), 1,
+                                          q.size()) - 1;
+        bucket[i] = static_cast<std::size_t>(std::upper_bound(below.begin(), below.end(), rank[i]) - below.begin()) - 1;
+        if (slot[bucket[i]] < 0) slot[bucket[i]] = static_cast<int>(i);
+    }
+    for (double v : q)
+        if (const int k = slot[bucket_of(v)]; k >= 0) values[static_cast<std::size_t>(k)].push_back(v);
+    for (std::size_t i = 0; i < rank.size(); ++i) {
+        std::vector<double>& in = values[static_cast<std::size_t>(slot[bucket[i]])];
+        const std::size_t r = rank[i] - below[bucket[i]];
+        std::nth_element(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(r), in.end());
+        s.percentiles.emplace_back(ps[i], in[r]);
     }
     return s;
 }
@@ -91,19 +122,29 @@ std::vector<double> element_qualities(const Mesh& mesh, Metric metric) {
 }
 
 std::vector<double> element_qualities(const Mesh& mesh, const MeshFrame& frame, Metric metric) {
-    const std::vector<std::int32_t> cells = mesh.elements_of(frame.type);
     const int k = nodes_per_element(frame.type);
-    std::vector<double> out(cells.size() / static_cast<std::size_t>(k));
-    for (std::size_t e = 0; e < out.size(); ++e) {
-        Vec3 p[4];
-        for (int j = 0; j < k; ++j) p[j] = mesh.points[cells[e * k + j]];
-        if (frame.mirrored) std::swap(p[1], p[2]);
-        Vec3 n = frame.normal;
-        if (!frame.planar && frame.type != ElementType::Tetrahedron) {
-            n = normalized(cross(p[1] - p[0], p[k - 1] - p[0]));
-            if (k == 4) n = normalized(cross(p[2] - p[0], p[3] - p[1]));
+    std::vector<double> out(mesh.count_of(frame.type));
+    // Block by block (no copy of the connectivity); elements are independent,
+    // so the parallel loop gives the serial result.
+    std::size_t first = 0;
+    for (const ElementBlock& block : mesh.blocks) {
+        if (block.type != frame.type) continue;
+        const std::int32_t* cells = block.nodes.data();
+        const auto count = static_cast<std::int64_t>(block.size());
+#pragma omp parallel for schedule(static) if (count >= 8192)
+        for (std::int64_t e = 0; e < count; ++e) {
+            Vec3 p[4];
+            for (int j = 0; j < k; ++j) p[j] = mesh.points[static_cast<std::size_t>(cells[e * k + j])];
+            if (frame.mirrored) std::swap(p[1], p[2]);
+            Vec3 n = frame.normal;
+            if (!frame.planar && frame.type != ElementType::Tetrahedron) {
+                n = normalized(cross(p[1] - p[0], p[k - 1] - p[0]));
+                if (k == 4) n = normalized(cross(p[2] - p[0], p[3] - p[1]));
+            }
+            out[first + static_cast<std::size_t>(e)] =
+                element_quality(metric, frame.type, std::span<const Vec3>(p, static_cast<std::size_t>(k)), n);
         }
-        out[e] = element_quality(metric, frame.type, std::span<const Vec3>(p, static_cast<std::size_t>(k)), n);
+        first += block.size();
     }
     return out;
 }
