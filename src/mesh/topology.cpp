@@ -76,16 +76,33 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
         std::vector<std::int32_t> non_manifold;  ///< vertices of facets shared by more than two elements
         std::size_t non_manifold_facets = 0;
     };
-    std::vector<Found> found(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
-    std::vector<std::int32_t> neighbor_count(vertex_count, 0);
     // Small meshes in one chunk: a parallel region costs more than the work.
-    const int chunks = for_vertex_chunks(vertex_count, vertex_count < 1024 ? 1 : omp_get_max_threads(),
-                                         [&](std::size_t begin, std::size_t end, int chunk) {
+    const int chunk_count = vertex_count < 1024 ? 1 : std::max(1, omp_get_max_threads());
+    std::vector<Found> found(static_cast<std::size_t>(chunk_count));
+    std::vector<std::int32_t> neighbor_count(vertex_count, 0);
+    // The chunks' buffers are sized here, on the calling thread, before the
+    // parallel pass: fresh memory costs page faults (on virtual machines
+    // milliseconds per megabyte), and a list that grows by doubling touches
+    // twice its size. The first chunk's list holds room for every list, so it
+    // becomes the result without a copy.
+    struct Marks {
+        std::vector<std::int32_t> seen, slot;
+    };
+    std::vector<Marks> marks(found.size());
+    for (std::size_t c = 0; c < found.size(); ++c) {
+        const std::size_t begin = vertex_count * c / found.size(), end = vertex_count * (c + 1) / found.size();
+        const std::size_t corners = static_cast<std::size_t>(t.vertex_elements.offsets[c == 0 ? vertex_count : end] -
+                                                             t.vertex_elements.offsets[begin]) * static_cast<std::size_t>(t.nodes);
+        found[c].neighbors.reserve(corners);
+        marks[c].seen.assign(vertex_count, -1);
+        marks[c].slot.assign(vertex_count, 0);
+    }
+    const int chunks = for_vertex_chunks(vertex_count, chunk_count, [&](std::size_t begin, std::size_t end, int chunk) {
         Found& out = found[static_cast<std::size_t>(chunk)];
         std::array<std::array<std::int32_t, 3>, 4> local{};
         std::vector<Entry> bucket, single;
-        std::vector<std::int32_t> seen(vertex_count, -1);  // seen[w] == v: w already listed for v
-        std::vector<std::int32_t> slot(vertex_count, 0);   // slot[w]: w's place in v's sorted one-ring
+        std::vector<std::int32_t>& seen = marks[static_cast<std::size_t>(chunk)].seen;  // seen[w] == v: w already listed for v
+        std::vector<std::int32_t>& slot = marks[static_cast<std::size_t>(chunk)].slot;  // slot[w]: w's place in v's sorted one-ring
         std::vector<std::uint8_t> uses;                     // per pair of ring places: elements with that facet (up to 3)
         for (std::size_t v = begin; v < end; ++v) {
             const auto vi = static_cast<std::int32_t>(v);
@@ -189,10 +206,10 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     t.vertex_neighbors.offsets.assign(vertex_count + 1, 0);
     for (std::size_t v = 0; v < vertex_count; ++v)
         t.vertex_neighbors.offsets[v + 1] = t.vertex_neighbors.offsets[v] + neighbor_count[v];
-    t.vertex_neighbors.items.reserve(static_cast<std::size_t>(t.vertex_neighbors.offsets[vertex_count]));
+    t.vertex_neighbors.items = std::move(found[0].neighbors);
     for (int c = 0; c < chunks; ++c) {
         const Found& f = found[static_cast<std::size_t>(c)];
-        t.vertex_neighbors.items.insert(t.vertex_neighbors.items.end(), f.neighbors.begin(), f.neighbors.end());
+        if (c > 0) t.vertex_neighbors.items.insert(t.vertex_neighbors.items.end(), f.neighbors.begin(), f.neighbors.end());
         t.boundary_facets.insert(t.boundary_facets.end(), f.boundary.begin(), f.boundary.end());
         for (std::int32_t v : f.boundary) t.on_boundary[v] = 1;
         for (std::int32_t v : f.non_manifold) t.non_manifold[v] = 1;
