@@ -283,19 +283,42 @@ void update_qualities(const Context& c, std::vector<double>& q, const std::vecto
     }
 }
 
-std::pair<double, double> min_mean(const std::vector<double>& q) {
-    if (q.empty()) return {0.0, 0.0};
-    // Serial sum: the same rounding for every thread count.
-    double lo = q[0], sum = 0;
-    for (double v : q) lo = std::min(lo, v), sum += v;
-    return {lo, sum / static_cast<double>(q.size())};
-}
-
-double movable_min(const std::vector<double>& q, const std::vector<std::uint8_t>& changeable) {
-    double lo = std::numeric_limits<double>::infinity();
-    for (std::size_t e = 0; e < q.size(); ++e)
-        if (changeable[e]) lo = std::min(lo, q[e]);
-    return lo;
+// Per sweep: the minimum and mean quality of all elements and the minimum of
+// those a move can change, in one pass. The sum runs in eight fixed lanes
+// (vectorised, the same rounding for every thread count).
+struct SweepQuality {
+    double min = 0, mean = 0, changeable_min = std::numeric_limits<double>::infinity();
+};
+SweepQuality sweep_quality(const std::vector<double>& q, const std::vector<std::uint8_t>& changeable) {
+    SweepQuality r;
+    if (q.empty()) return r;
+    constexpr std::size_t kLanes = 8;
+    double lo[kLanes], sum[kLanes], movable_lo[kLanes];
+    for (std::size_t k = 0; k < kLanes; ++k)
+        lo[k] = movable_lo[k] = std::numeric_limits<double>::infinity(), sum[k] = 0;
+    const std::size_t n = q.size(), whole = n - n % kLanes;
+    for (std::size_t e = 0; e < whole; e += kLanes)
+        for (std::size_t k = 0; k < kLanes; ++k) {
+            const double v = q[e + k];
+            lo[k] = std::min(lo[k], v);
+            sum[k] += v;
+            movable_lo[k] = std::min(movable_lo[k], changeable[e + k] ? v : std::numeric_limits<double>::infinity());
+        }
+    for (std::size_t e = whole; e < n; ++e) {
+        lo[0] = std::min(lo[0], q[e]);
+        sum[e - whole] += q[e];
+        if (changeable[e]) movable_lo[0] = std::min(movable_lo[0], q[e]);
+    }
+    double total = 0;
+    r.min = lo[0];
+    r.changeable_min = movable_lo[0];
+    for (std::size_t k = 0; k < kLanes; ++k) {
+        r.min = std::min(r.min, lo[k]);
+        r.changeable_min = std::min(r.changeable_min, movable_lo[k]);
+        total += sum[k];
+    }
+    r.mean = total / static_cast<double>(n);
+    return r;
 }
 
 std::size_t count_inverted(const std::vector<double>& q) {
@@ -388,9 +411,10 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     for (std::size_t e = 0; e < changeable.size(); ++e)
         for (int j = 0; j < c.topology.nodes; ++j)
             changeable[e] |= movable[c.topology.elements[e * static_cast<std::size_t>(c.topology.nodes) + j]];
-    double last_min = movable_min(q, changeable);
+    const SweepQuality start = sweep_quality(q, changeable);
+    double last_min = start.changeable_min;
     if (options.focus > 0) c.offset_below = last_min + options.focus;
-    double last_mean = min_mean(q).second;
+    double last_mean = start.mean;
     // active[v]: v or a vertex of its one-ring moved since v was last optimised.
     std::vector<std::atomic<std::uint8_t>> active(mesh.points.size());
     for (std::size_t v = 0; v < active.size(); ++v) active[v].store(movable[v], std::memory_order_relaxed);
@@ -487,8 +511,10 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
                 if (!dirty[static_cast<std::size_t>(e)]) dirty[static_cast<std::size_t>(e)] = 1, dirty_list.push_back(e);
         }
         update_qualities(c, q, dirty_list);
-        std::tie(rec.min_quality, rec.mean_quality) = min_mean(q);
-        const double changeable_min = movable_min(q, changeable);
+        const SweepQuality now = sweep_quality(q, changeable);
+        rec.min_quality = now.min;
+        rec.mean_quality = now.mean;
+        const double changeable_min = now.changeable_min;
         if (options.focus > 0) {
             const auto refresh = [&](std::size_t v) {
                 double vq = std::numeric_limits<double>::infinity();
