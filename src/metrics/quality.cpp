@@ -66,12 +66,15 @@ QualityStats summarize(std::span<const double> q, int bins) {
 namespace {
 
 Vec3 newell_normal(const Mesh& mesh, ElementType type) {
-    const std::vector<std::int32_t> cells = mesh.elements_of(type);
-    const int k = nodes_per_element(type);
+    const auto k = static_cast<std::size_t>(nodes_per_element(type));
     Vec3 sum{0, 0, 0};
-    for (std::size_t e = 0; e + k <= cells.size(); e += k) {
-        const Vec3& a = mesh.points[cells[e]];
-        for (int j = 1; j + 1 < k; ++j) sum = sum + cross(mesh.points[cells[e + j]] - a, mesh.points[cells[e + j + 1]] - a);
+    for (const ElementBlock& block : mesh.blocks) {  // in file order, without a copy of the connectivity
+        if (block.type != type) continue;
+        const std::vector<std::int32_t>& cells = block.nodes;
+        for (std::size_t e = 0; e + k <= cells.size(); e += k) {
+            const Vec3& a = mesh.points[cells[e]];
+            for (std::size_t j = 1; j + 1 < k; ++j) sum = sum + cross(mesh.points[cells[e + j]] - a, mesh.points[cells[e + j + 1]] - a);
+        }
     }
     return sum;
 }
@@ -91,11 +94,14 @@ MeshFrame detect_frame(const Mesh& mesh) {
     MeshFrame frame;
     frame.type = mesh.primary_type();
     if (frame.type == ElementType::Tetrahedron) {
-        const std::vector<std::int32_t> cells = mesh.elements_of(frame.type);
-        double total = 0;
-        for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) {
-            const Vec3& a = mesh.points[cells[e]];
-            total += det3(mesh.points[cells[e + 1]] - a, mesh.points[cells[e + 2]] - a, mesh.points[cells[e + 3]] - a);
+        double total = 0;  // block by block, in file order (no copy of the connectivity)
+        for (const ElementBlock& block : mesh.blocks) {
+            if (block.type != frame.type) continue;
+            const std::vector<std::int32_t>& cells = block.nodes;
+            for (std::size_t e = 0; e + 4 <= cells.size(); e += 4) {
+                const Vec3& a = mesh.points[cells[e]];
+                total += det3(mesh.points[cells[e + 1]] - a, mesh.points[cells[e + 2]] - a, mesh.points[cells[e + 3]] - a);
+            }
         }
         frame.mirrored = total < 0;
         return frame;
