@@ -358,7 +358,8 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     PhaseClock clock(report);
     Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}, {}};
     check_mesh(mesh, c.frame, options);
-    c.topology = build_topology(c.frame.type, oriented_elements(mesh, c.frame), mesh.points.size());
+    // `mesh` is optimize()'s working copy: its tets move into the topology.
+    c.topology = build_topology(c.frame.type, take_oriented_elements(mesh, c.frame), mesh.points.size());
     clock.lap("topology");
     c.roles = assign_roles(mesh, c.topology, c.frame, options);
     clock.lap("roles");
