@@ -89,11 +89,15 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
         std::vector<std::int32_t> seen, slot;
     };
     std::vector<Marks> marks(found.size());
+    // A vertex keeps at most nodes - 1 neighbours per element, and writes all
+    // corners of its elements before keeping the new ones.
+    std::size_t widest = 0;
+    for (std::size_t v = 0; v < vertex_count; ++v) widest = std::max(widest, t.vertex_elements.row(v).size());
+    const auto nodes = static_cast<std::size_t>(t.nodes);
     for (std::size_t c = 0; c < found.size(); ++c) {
-        const std::size_t begin = vertex_count * c / found.size(), end = vertex_count * (c + 1) / found.size();
-        const std::size_t corners = static_cast<std::size_t>(t.vertex_elements.offsets[c == 0 ? vertex_count : end] -
-                                                             t.vertex_elements.offsets[begin]) * static_cast<std::size_t>(t.nodes);
-        found[c].neighbors.reserve(corners);
+        const std::size_t begin = vertex_count * c / found.size(), end = c == 0 ? vertex_count : vertex_count * (c + 1) / found.size();
+        const auto incidences = static_cast<std::size_t>(t.vertex_elements.offsets[end] - t.vertex_elements.offsets[begin]);
+        found[c].neighbors.reserve((nodes - 1) * incidences + nodes * widest);
         marks[c].seen.assign(vertex_count, -1);
         marks[c].slot.assign(vertex_count, 0);
     }
