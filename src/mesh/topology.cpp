@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "mesh/keep_if_new.hpp"
 #include "parallel/vertex_chunks.hpp"
 
 namespace dmo {
@@ -94,12 +95,14 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     std::size_t widest = 0;
     for (std::size_t v = 0; v < vertex_count; ++v) widest = std::max(widest, t.vertex_elements.row(v).size());
     const auto nodes = static_cast<std::size_t>(t.nodes);
-    for (std::size_t c = 0; c < found.size(); ++c) {
-        const std::size_t begin = vertex_count * c / found.size(), end = c == 0 ? vertex_count : vertex_count * (c + 1) / found.size();
+    for (int c = 0; c < chunk_count; ++c) {
+        // The chunks of for_vertex_chunks below; chunk 0 holds room for all.
+        const std::size_t begin = chunk_begin(vertex_count, c, chunk_count),
+                          end = c == 0 ? vertex_count : chunk_begin(vertex_count, c + 1, chunk_count);
         const auto incidences = static_cast<std::size_t>(t.vertex_elements.offsets[end] - t.vertex_elements.offsets[begin]);
-        found[c].neighbors.reserve((nodes - 1) * incidences + nodes * widest);
-        marks[c].seen.assign(vertex_count, -1);
-        marks[c].slot.assign(vertex_count, 0);
+        found[static_cast<std::size_t>(c)].neighbors.reserve((nodes - 1) * incidences + nodes * widest);
+        marks[static_cast<std::size_t>(c)].seen.assign(vertex_count, -1);
+        marks[static_cast<std::size_t>(c)].slot.assign(vertex_count, 0);
     }
     const int chunks = for_vertex_chunks(vertex_count, chunk_count, [&](std::size_t begin, std::size_t end, int chunk) {
         Found& out = found[static_cast<std::size_t>(chunk)];
@@ -112,20 +115,13 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
             const auto vi = static_cast<std::int32_t>(v);
             bucket.clear();
             const std::size_t first = out.neighbors.size();
-            // Every corner is written, and kept (the end advances) only when new: no
-            // branch on the marks, which are as likely set as not.
             out.neighbors.resize(first + t.vertex_elements.row(v).size() * static_cast<std::size_t>(t.nodes));
             std::int32_t* dst = out.neighbors.data() + first;
             std::size_t kept = 0;
             seen[v] = vi;  // v is not its own neighbour
             for (std::int32_t e : t.vertex_elements.row(v)) {
                 const std::int32_t* el = &t.elements[static_cast<std::size_t>(e) * t.nodes];
-                for (int j = 0; j < t.nodes; ++j) {
-                    const std::int32_t w = el[j];
-                    dst[kept] = w;
-                    kept += seen[static_cast<std::size_t>(w)] != vi;
-                    seen[static_cast<std::size_t>(w)] = vi;
-                }
+                for (int j = 0; j < t.nodes; ++j) keep_if_new(el[j], vi, seen, dst, kept);
                 if (type == ElementType::Tetrahedron) {
                     // Facet f leaves out vertex f; v lists those of its facets where it
                     // is the smallest: all three when it is the element's smallest

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 
 #include "mesh/mesh_utils.hpp"
 #include "mesh/vec.hpp"

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "geometry/point_triangle.hpp"
+#include "mesh/keep_if_new.hpp"
 #include "mesh/topology.hpp"
 #include "parallel/thread_count.hpp"
 
@@ -247,20 +248,14 @@ private:
                     if (w != vi && std::find(ring.begin(), ring.end(), w) == ring.end())
                         ring.push_back(w), bound += faces_.row(static_cast<std::size_t>(w)).size();
                 }
-            // Every face is written, and kept (the end advances) only when new:
-            // no branch on the marks, which are as likely set as not.
+            // Each face once (keep_if_new).
             const std::size_t first = two_ring_.items.size();
             two_ring_.items.resize(first + bound);
             std::int32_t* dst = two_ring_.items.data() + first;
             std::size_t kept = 0;
-            const auto add = [&](std::int32_t f) {
-                dst[kept] = f;
-                kept += mark[static_cast<std::size_t>(f)] != vi;
-                mark[static_cast<std::size_t>(f)] = vi;
-            };
-            for (std::int32_t f : faces_.row(v)) add(f);
+            for (std::int32_t f : faces_.row(v)) keep_if_new(f, vi, mark, dst, kept);
             for (std::int32_t w : ring)
-                for (std::int32_t g : faces_.row(static_cast<std::size_t>(w))) add(g);
+                for (std::int32_t g : faces_.row(static_cast<std::size_t>(w))) keep_if_new(g, vi, mark, dst, kept);
             two_ring_.items.resize(first + kept);
             two_ring_.offsets[v + 1] = static_cast<std::int32_t>(first + kept);
         }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dmo/error.hpp"
+#include "mesh/keep_if_new.hpp"
 #include "mesh/vec.hpp"
 #include "parallel/thread_count.hpp"
 #include "parallel/vertex_chunks.hpp"
@@ -89,8 +90,7 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
                         fill[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)])]++)] =
                         static_cast<std::int32_t>(f);
     }
-    // One-rings: each corner is written and kept (the end advances) only when
-    // new for v (no branch on the marks), then the few kept are sorted.
+    // One-rings: the distinct corners of v's faces (keep_if_new), then sorted.
     vertex_neighbors_.items.resize(2 * static_cast<std::size_t>(vertex_faces_.offsets[n]) + 1);  // + 1: the last write may be past the last kept
     vertex_neighbors_.offsets.assign(n + 1, 0);
     {
@@ -102,12 +102,8 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
             std::size_t kept = 0;
             seen[v] = vi;
             for (std::int32_t f : vertex_faces_.row(v))
-                for (int i = 0; i < 3; ++i) {
-                    const std::int32_t w = triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
-                    ring[kept] = w;
-                    kept += seen[static_cast<std::size_t>(w)] != vi;
-                    seen[static_cast<std::size_t>(w)] = vi;
-                }
+                for (int i = 0; i < 3; ++i)
+                    keep_if_new(triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)], vi, seen, ring, kept);
             std::sort(ring, ring + kept);
             end += kept;
             vertex_neighbors_.offsets[v + 1] = static_cast<std::int32_t>(end);
