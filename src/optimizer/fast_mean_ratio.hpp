@@ -159,7 +159,7 @@ private:
         // Worst first (the minimum does not depend on the order).
         worst_first(elements_, [](const Element& e) { return score(e.alpha, e.k); }, order_);
         for (std::size_t i = 0; i < elements_.size(); ++i) {
-            const Element& e = elements_[order_[i].second];
+            const Element& e = elements_[worst_first_index(order_[i])];
             float* f = &f_[8 * i];
             f[0] = static_cast<float>(e.alpha * measure_scale);
             f[1] = static_cast<float>(e.nx * measure_scale * scale);
@@ -174,7 +174,7 @@ private:
 
     std::vector<Element> elements_;
     std::vector<float> f_;
-    std::vector<std::pair<double, std::uint32_t>> order_;
+    std::vector<std::uint64_t> order_;
 };
 
 template <>

@@ -119,7 +119,7 @@ private:
         // Worst first, so that pruned candidates stop early.
         worst_first(elements_, [](const Element& e) { return score(e, Vec3{}); }, order_);
         for (std::size_t i = 0; i < elements_.size(); ++i) {
-            const Element& e = elements_[order_[i].second];
+            const Element& e = elements_[worst_first_index(order_[i])];
             float* f = &f_[13 * i];
             for (int c = 0; c < 3; ++c) {
                 f[c] = static_cast<float>(e.c0[c] * s2);
@@ -133,7 +133,7 @@ private:
 
     std::vector<Element> elements_;
     std::vector<float> f_;
-    std::vector<std::pair<double, std::uint32_t>> order_;
+    std::vector<std::uint64_t> order_;
 };
 
 }  // namespace dmo

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 #include <limits>
 #include <vector>
@@ -184,18 +185,27 @@ private:
 };
 
 /// Element indices ordered worst first (by `score` at the current position),
-/// so that candidates which lose are pruned after few elements. Insertion sort
-/// of (score, index): a one-ring has a few dozen elements.
+/// so that candidates which lose are pruned after few elements. Any order gives
+/// the same screened minima (a minimum rounds nothing), so the scores are
+/// compared in single precision, packed with the index into one integer key:
+/// one integer sort, no comparison function (one-rings of a hundred elements
+/// occur, too many for an insertion sort).
 template <class Elements, class Score>
-void worst_first(const Elements& elements, Score&& score, std::vector<std::pair<double, std::uint32_t>>& order) {
+void worst_first(const Elements& elements, Score&& score, std::vector<std::uint64_t>& order) {
     order.resize(elements.size());
     for (std::size_t i = 0; i < elements.size(); ++i) {
-        const std::pair<double, std::uint32_t> key{score(elements[i]), static_cast<std::uint32_t>(i)};
-        std::size_t j = i;
-        for (; j > 0 && order[j - 1].first > key.first; --j) order[j] = order[j - 1];
-        order[j] = key;
+        // IEEE order as unsigned order: flip all bits of negatives, the sign bit of the rest.
+        const float s = static_cast<float>(score(elements[i]));
+        std::uint32_t bits;
+        std::memcpy(&bits, &s, sizeof bits);
+        bits = (bits & 0x80000000u) ? ~bits : bits | 0x80000000u;
+        order[i] = static_cast<std::uint64_t>(bits) << 32 | static_cast<std::uint32_t>(i);
     }
+    std::sort(order.begin(), order.end());
 }
+
+/// The element index of a worst_first() key.
+inline std::uint32_t worst_first_index(std::uint64_t key) { return static_cast<std::uint32_t>(key); }
 
 /// 1 / sqrt of the largest `k` (the constant part of sum l^2) of the elements:
 /// the inverse of the one-ring length scale.
