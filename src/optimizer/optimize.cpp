@@ -476,10 +476,10 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             for (std::size_t gi = 0; gi < colors.size(); ++gi) {
                 // Symmetric sweeps: colours forward, then backward.
                 const auto& group = candidates[sweep % 2 == 1 ? gi : colors.size() - 1 - gi];
-                // Fine chunks: an update costs microseconds, a chunk claim nanoseconds, and the
-                // focused sweeps have only a few vertices per colour to share out (one at a time).
-                const int chunk = group.size() < 512 ? 1 : 4;
-#pragma omp for schedule(dynamic, chunk)
+                // Guided: each thread starts on a long run of the colour (its own part of the
+                // spatially ordered mesh, so the threads share few cache lines), and the runs
+                // shrink to single vertices at the end (balance; focused sweeps have few).
+#pragma omp for schedule(guided, 1)
                 for (std::int64_t i = 0; i < static_cast<std::int64_t>(group.size()); ++i) {
                     const std::int32_t v = group[static_cast<std::size_t>(i)];
                     if (!is_active(v)) continue;
