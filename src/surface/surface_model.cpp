@@ -264,7 +264,11 @@ SurfaceModel::Patch SurfaceModel::fit_sector(std::size_t k, std::int32_t s, cons
 // Vertices are independent: fitted in parallel into fixed slots (deterministic).
 void SurfaceModel::build_frames_and_patches(const SurfaceModelOptions& options) {
     const std::size_t n = points_.size();
-    frame_.assign(n, Frame{});
+    frame_slot_.assign(n, -1);
+    std::int32_t others = 0;
+    for (std::size_t k = 0; k < n; ++k)
+        if (kind_[k] != SurfaceVertexKind::Smooth && !vertex_faces_.row(k).empty()) frame_slot_[k] = others++;
+    other_frames_.assign(static_cast<std::size_t>(others), Frame{});
     patch_begin_.assign(n + 1, 0);
     for (std::size_t k = 0; k < n; ++k) patch_begin_[k + 1] = patch_begin_[k] + sector_count_[k];
     patches_.assign(static_cast<std::size_t>(patch_begin_[n]), Patch{});
@@ -277,11 +281,7 @@ void SurfaceModel::build_frames_and_patches(const SurfaceModelOptions& options) 
             const auto k = static_cast<std::size_t>(ki);
             for (std::int32_t s = 0; s < sector_count_[k]; ++s)
                 patches_[static_cast<std::size_t>(patch_begin_[k] + s)] = fit_sector(k, s, options, scratch);
-            const auto row = vertex_faces_.row(k);
-            if (kind_[k] == SurfaceVertexKind::Smooth)
-                frame_[k] = patches_[static_cast<std::size_t>(patch_begin_[k])].frame;
-            else
-                frame_[k] = make_frame(points_[k], row.empty() ? Vec3{0, 0, 1} : fan_normal(k, row));
+            if (frame_slot_[k] >= 0) other_frames_[static_cast<std::size_t>(frame_slot_[k])] = make_frame(points_[k], fan_normal(k, vertex_faces_.row(k)));
         }
     }
 }
@@ -433,6 +433,8 @@ std::int32_t SurfaceModel::nearest_original(const Vec3& x, std::int32_t hint, bo
 
 // ---------------------------------------------------------------------------
 // Surface evaluation
+
+Frame SurfaceModel::plain_frame(std::size_t k) const { return make_frame(points_[k], Vec3{0, 0, 1}); }
 
 std::array<double, 2> SurfaceModel::parameters(std::int32_t k, const Vec3& x) const {
     const Frame& f = frame(k);

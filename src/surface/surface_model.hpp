@@ -134,8 +134,14 @@ public:
 
     SurfaceVertexKind kind(std::int32_t v) const { return kind_[static_cast<std::size_t>(v)]; }
     /// Frame of original vertex k: origin = original position, normal = angle-weighted
-    /// face normal (refined by the jet fit for Smooth vertices, see options).
-    const Frame& frame(std::int32_t k) const { return frame_[static_cast<std::size_t>(k)]; }
+    /// face normal (refined by the jet fit for Smooth vertices, see options); for a
+    /// vertex without faces (a tet mesh's interior), the frame of normal +z.
+    Frame frame(std::int32_t k) const {
+        const auto ks = static_cast<std::size_t>(k);
+        if (kind_[ks] == SurfaceVertexKind::Smooth) return patches_[static_cast<std::size_t>(patch_begin_[ks])].frame;
+        const std::int32_t slot = frame_slot_[ks];
+        return slot >= 0 ? other_frames_[static_cast<std::size_t>(slot)] : plain_frame(ks);
+    }
     /// h_k: mean length of the original edges at k (positive; a global fallback for isolated vertices).
     double edge_scale(std::int32_t k) const { return scale_[static_cast<std::size_t>(k)]; }
     /// Largest original distance from k to a one-ring neighbour (the DMO grid extent).
@@ -282,7 +288,12 @@ private:
     std::vector<std::int32_t> face_part_;  ///< surface part (faces connected across non-feature edges)
 
     std::vector<SurfaceVertexKind> kind_;
-    std::vector<Frame> frame_;
+    // Vertex frames: a Smooth vertex's is its patch's (not stored twice); the
+    // other vertices with faces keep theirs in other_frames_[frame_slot_[k]];
+    // vertices without faces (-1) have the plain frame at their position.
+    std::vector<std::int32_t> frame_slot_;
+    std::vector<Frame> other_frames_;
+    Frame plain_frame(std::size_t k) const;
     std::vector<double> scale_, reach_;
 
     // Patches: those of vertex k are patch_begin_[k] .. patch_begin_[k+1]-1, one per sector.

@@ -183,7 +183,7 @@ TEST(FeatureDetection, CubeKinds) {
     const SurfaceModel m = model_of(test::cube_surface(n));
     std::size_t corners = 0, features = 0, smooth = 0;
     for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
-        const Vec3& p = m.frame(k).origin;
+        const Vec3 p = m.frame(k).origin;
         int on_side = 0;
         for (double c : p) on_side += c == 0.0 || c == 1.0;
         const SurfaceVertexKind expected = on_side == 3   ? SurfaceVertexKind::Corner
@@ -249,7 +249,7 @@ TEST(FeatureDetection, OpenCylinderBoundaryAndCurves) {
     double worst = 0;
     const double h = 2 * std::sin(std::numbers::pi / segments);  // rim edge length
     for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
-        const Vec3& p = m.frame(k).origin;
+        const Vec3 p = m.frame(k).origin;
         const bool rim = p[2] == 0.0 || p[2] == 1.0;
         EXPECT_EQ(m.kind(k), rim ? SurfaceVertexKind::Feature : SurfaceVertexKind::Smooth);
         if (!rim) continue;
@@ -284,7 +284,7 @@ TEST(SurfaceModel, CubeCurvesStayOnEdgesAndEndAtCorners) {
     const double h = 1.0 / n;
     for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
         if (m.kind(k) != SurfaceVertexKind::Feature) continue;
-        const Vec3& p = m.frame(k).origin;
+        const Vec3 p = m.frame(k).origin;
         EXPECT_EQ(m.curve_point(k, 0), p);
         for (int i = -40; i <= 40; ++i) {
             const double t = 1.2 * i / 40.0;  // walks past corners: clamped there
@@ -311,7 +311,7 @@ TEST(SurfaceModel, CubeSmoothVerticesStayOnTheirFace) {
     const SurfaceModel m = model_of(test::cube_surface(8));
     for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
         if (m.kind(k) != SurfaceVertexKind::Smooth) continue;
-        const Vec3& p = m.frame(k).origin;
+        const Vec3 p = m.frame(k).origin;
         int axis = 0;
         for (int a = 0; a < 3; ++a)
             if (p[a] == 0.0 || p[a] == 1.0) axis = a;
