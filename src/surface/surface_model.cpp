@@ -364,7 +364,7 @@ void SurfaceModel::build_search(int threads) {
     all_tree_ = KdTree(points_, std::move(everyone));
     class_tree_.clear();
     for (auto& m : members) {
-        if (m.size() == surface_vertices) class_tree_.push_back(all_tree_);  // one class holds every vertex: the same tree
+        if (8 * m.size() >= 7 * surface_vertices) class_tree_.emplace_back();  // asked through all_tree_ (class_nearest)
         else class_tree_.emplace_back(points_, std::move(m));
     }
 
@@ -386,7 +386,7 @@ void SurfaceModel::build_search(int threads) {
         const KdTree::Hit any = all_tree_.nearest(points_[v], outside, cap2);
         // The nearest outside vertex overall, when in v's class, is also the nearest of the class.
         const bool same = any.index >= 0 && class_[static_cast<std::size_t>(any.index)] == class_[v];
-        const KdTree::Hit own = same ? any : class_tree_[static_cast<std::size_t>(class_[v])].nearest(points_[v], outside, cap2);
+        const KdTree::Hit own = same ? any : class_nearest(class_[v], points_[v], outside, cap2);
         class_radius2_[v] = 0.25 * own.dist2;  // the cap when nothing outside is nearer
         all_radius2_[v] = 0.25 * any.dist2;
     }
@@ -420,15 +420,18 @@ std::int32_t SurfaceModel::nearest_original(const Vec3& x, std::int32_t hint, bo
     // A hint without faces has no one-ring to walk and no tree holds it: it answers for itself.
     if (vertex_faces_.row(static_cast<std::size_t>(hint)).empty()) return hint;
     const std::int32_t cls = same_kind ? class_[static_cast<std::size_t>(hint)] : -1;
-    const KdTree& tree = cls >= 0 ? class_tree_[static_cast<std::size_t>(cls)] : all_tree_;
+    const auto ask_tree = [&] {
+        const auto any = [](std::int32_t) { return true; };
+        return (cls >= 0 ? class_nearest(cls, x, any, std::numeric_limits<double>::infinity()) : all_tree_.nearest(x)).index;
+    };
     // A hint far from x would make a long walk: ask the tree.
     const double far = kFarHint * (reach_[static_cast<std::size_t>(hint)] + scale_[static_cast<std::size_t>(hint)]);
-    if (norm2(x - points_[static_cast<std::size_t>(hint)]) > far * far) return tree.nearest(x).index;
+    if (norm2(x - points_[static_cast<std::size_t>(hint)]) > far * far) return ask_tree();
     const std::int32_t c = walk_nearest(x, hint, cls);
     const double d2 = norm2(x - points_[static_cast<std::size_t>(c)]);
     const double r2 = cls >= 0 ? class_radius2_[static_cast<std::size_t>(c)] : all_radius2_[static_cast<std::size_t>(c)];
     if (d2 < r2) return c;
-    return tree.nearest(x).index;
+    return ask_tree();
 }
 
 // ---------------------------------------------------------------------------

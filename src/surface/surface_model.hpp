@@ -311,8 +311,18 @@ private:
 
     // Nearest-vertex search.
     std::vector<std::int32_t> class_;  ///< per vertex: search class
-    std::vector<KdTree> class_tree_;   ///< per class
+    std::vector<KdTree> class_tree_;   ///< per class; empty for a class asked through all_tree_
     KdTree all_tree_;
+    /// Nearest member of class `cls` with keep(i) below bound2: through the
+    /// class's tree, or through all_tree_ filtered by class when the class
+    /// holds nearly every surface vertex (a second tree of nearly the same
+    /// points would cost its build and memory). Same answer either way.
+    template <class Keep>
+    KdTree::Hit class_nearest(std::int32_t cls, const Vec3& x, Keep&& keep, double bound2) const {
+        const KdTree& tree = class_tree_[static_cast<std::size_t>(cls)];
+        if (!tree.empty()) return tree.nearest(x, keep, bound2);
+        return all_tree_.nearest(x, [&](std::int32_t i) { return class_[static_cast<std::size_t>(i)] == cls && keep(i); }, bound2);
+    }
     std::vector<double> class_radius2_, all_radius2_;  ///< per vertex: squared certified radius
 
     SurfaceModelCounts counts_;

@@ -392,7 +392,7 @@ TEST(SurfaceModel, CappedCylinderKeepsCapsFlatAndSidesRound) {
     std::size_t near_rim = 0;
     for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
         if (m.kind(k) != SurfaceVertexKind::Smooth) continue;
-        const Vec3& o = m.frame(k).origin;
+        const Vec3 o = m.frame(k).origin;
         const bool on_cap = o[2] == 0.0 || o[2] == 1.0;
         const bool next_to_rim = on_cap ? std::hypot(o[0], o[1]) > 0.7 : (o[2] < 0.1 || o[2] > 0.9);
         near_rim += next_to_rim;
@@ -457,7 +457,7 @@ TEST(SurfaceModel, NearestOriginalRespectsClassesOnCube) {
         EXPECT_EQ(m.kind(same), m.kind(hint));
         // Same class: same side for smooth, same edge line for features.
         if (m.kind(hint) == SurfaceVertexKind::Smooth) {
-            const Vec3 &a = m.frame(hint).origin, &b = m.frame(same).origin;
+            const Vec3 a = m.frame(hint).origin, b = m.frame(same).origin;
             bool shared_side = false;
             for (int c = 0; c < 3; ++c) shared_side = shared_side || ((a[c] == 0.0 || a[c] == 1.0) && a[c] == b[c]);
             EXPECT_TRUE(shared_side);
