@@ -329,7 +329,7 @@ void SurfaceModel::build_feature_lines() {
     const std::size_t n = points_.size();
     line_.assign(n, -1);
     flen_.assign(2 * n, 0.0);
-    curve_.assign(n, {});
+    curve_.assign(static_cast<std::size_t>(std::count_if(frame_slot_.begin(), frame_slot_.end(), [](std::int32_t s) { return s >= 0; })), {});
     auto is_feature = [&](std::int32_t v) { return v >= 0 && kind_[static_cast<std::size_t>(v)] == SurfaceVertexKind::Feature; };
     // Orient `cur` (reached from `prev`) so that its neighbour `forward_slot` continues away from prev.
     auto orient = [&](std::int32_t cur, std::int32_t prev, int forward_slot) {
@@ -370,8 +370,9 @@ void SurfaceModel::build_feature_lines() {
         flen_[2 * k + 1] = lb;
         // q(t) = o + t T + t^2 K with q(la) = o + A, q(-lb) = o + B.
         const Vec3 K = (1.0 / (la + lb)) * ((1.0 / la) * A + (1.0 / lb) * B);
-        curve_[k].half_curv = K;
-        curve_[k].tangent = (1.0 / la) * A - la * K;
+        CurveCoeffs& q = curve_[static_cast<std::size_t>(frame_slot_[k])];
+        q.half_curv = K;
+        q.tangent = (1.0 / la) * A - la * K;
         line_length_[static_cast<std::size_t>(line_[k])] += la;  // each segment once, counted at its start
     }
 }

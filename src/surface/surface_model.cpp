@@ -142,6 +142,12 @@ void SurfaceModel::finish(const SurfaceModelOptions& options, const std::vector<
     threads_ = options.threads;
     build_sectors();
     classify_vertices(options, user_corners);
+    // Slots of the vertices whose frame (and, for Feature vertices, curve) is stored:
+    // those with faces that are not Smooth (compact: a tet mesh's interior has none).
+    frame_slot_.assign(n, -1);
+    std::int32_t others = 0;
+    for (std::size_t k = 0; k < n; ++k)
+        if (kind_[k] != SurfaceVertexKind::Smooth && !vertex_faces_.row(k).empty()) frame_slot_[k] = others++;
     build_feature_lines();
 
     // Scales: mean and max one-ring distance; a global mean for isolated vertices.
@@ -264,11 +270,7 @@ SurfaceModel::Patch SurfaceModel::fit_sector(std::size_t k, std::int32_t s, cons
 // Vertices are independent: fitted in parallel into fixed slots (deterministic).
 void SurfaceModel::build_frames_and_patches(const SurfaceModelOptions& options) {
     const std::size_t n = points_.size();
-    frame_slot_.assign(n, -1);
-    std::int32_t others = 0;
-    for (std::size_t k = 0; k < n; ++k)
-        if (kind_[k] != SurfaceVertexKind::Smooth && !vertex_faces_.row(k).empty()) frame_slot_[k] = others++;
-    other_frames_.assign(static_cast<std::size_t>(others), Frame{});
+    other_frames_.assign(static_cast<std::size_t>(std::count_if(frame_slot_.begin(), frame_slot_.end(), [](std::int32_t s) { return s >= 0; })), Frame{});
     patch_begin_.assign(n + 1, 0);
     for (std::size_t k = 0; k < n; ++k) patch_begin_[k + 1] = patch_begin_[k] + sector_count_[k];
     patches_.assign(static_cast<std::size_t>(patch_begin_[n]), Patch{});
@@ -653,7 +655,7 @@ Vec3 SurfaceModel::segment_point(std::int32_t from, int dir, double tau, Vec3* d
     const std::int32_t to = fnb_[2 * a + static_cast<std::size_t>(dir)];
     const double length = flen_[2 * a + static_cast<std::size_t>(dir)];
     auto quadratic = [&](std::size_t v, double t, Vec3* d) {
-        const CurveCoeffs& q = curve_[v];
+        const CurveCoeffs& q = curve_[static_cast<std::size_t>(frame_slot_[v])];  // a Corner end: zero coefficients
         Vec3 r;
         for (int c = 0; c < 3; ++c) r[c] = points_[v][c] + (t * q.tangent[c] + t * t * q.half_curv[c]);
         if (d) *d = q.tangent + (2 * t) * q.half_curv;

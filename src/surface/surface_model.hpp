@@ -289,8 +289,9 @@ private:
 
     std::vector<SurfaceVertexKind> kind_;
     // Vertex frames: a Smooth vertex's is its patch's (not stored twice); the
-    // other vertices with faces keep theirs in other_frames_[frame_slot_[k]];
-    // vertices without faces (-1) have the plain frame at their position.
+    // other vertices with faces keep theirs in other_frames_[frame_slot_[k]]
+    // (and their curves in curve_[frame_slot_[k]]); vertices without faces (-1)
+    // have the plain frame at their position.
     std::vector<std::int32_t> frame_slot_;
     std::vector<Frame> other_frames_;
     Frame plain_frame(std::size_t k) const;
@@ -304,7 +305,7 @@ private:
     // Feature lines.
     std::vector<std::int32_t> fnb_;   ///< 2 per vertex: feature neighbours (forward, backward), -1 when not Feature
     std::vector<double> flen_;        ///< 2 per vertex: chord length to each feature neighbour
-    std::vector<CurveCoeffs> curve_;  ///< per vertex (Feature only)
+    std::vector<CurveCoeffs> curve_;  ///< per frame slot (frame_slot_): Feature vertices' curves, zero for Corners
     std::vector<std::int32_t> line_;  ///< per vertex: feature line id, -1 when not Feature
     std::vector<std::uint8_t> line_closed_;
     std::vector<double> line_length_;
