@@ -29,6 +29,23 @@ parse_common_args() {
   done
 }
 
+# split_runs_option "$@": RUNS from `--runs N` (default 3), the other words into
+# ARGS (for parse_common_args); for the scripts that report the best of N runs.
+split_runs_option() {
+  RUNS=3
+  ARGS=()
+  while [ $# -gt 0 ]; do
+    if [ "$1" = "--runs" ]; then
+      [ $# -ge 2 ] || die "--runs needs a value"
+      RUNS="$2"
+      shift 2
+      continue
+    fi
+    ARGS+=("$1")
+    shift
+  done
+}
+
 # find_dmo: DMO_BIN, else $DMO, else the first built one.
 find_dmo() {
   DMO_BIN="${DMO_BIN:-${DMO:-}}"

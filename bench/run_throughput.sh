@@ -21,19 +21,8 @@ set -euo pipefail
 OUTDIR=out/throughput
 THREADS=""
 DMO_BIN=""
-RUNS=3
 LIST=()
-ARGS=()
-while [ $# -gt 0 ]; do
-  if [ "$1" = "--runs" ]; then
-    [ $# -ge 2 ] || die "--runs needs a value"
-    RUNS="$2"
-    shift 2
-    continue
-  fi
-  ARGS+=("$1")
-  shift
-done
+split_runs_option "$@"
 parse_common_args '2,18p' ${ARGS[@]+"${ARGS[@]}"}
 TETS=(cube_tet.msh sphere5k_tet.msh flat-tet-sphere.vtk tire.vtk hand_tet.mesh armadillo13k_tet.msh
       box3d_tet_jigsaw.msh bunny_tet_jigsaw.msh house2.node bunny_tet.mesh screw_tet.msh)

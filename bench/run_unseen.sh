@@ -20,19 +20,8 @@ set -euo pipefail
 OUTDIR=out/unseen
 THREADS=""
 DMO_BIN=""
-RUNS=3
 LIST=()
-ARGS=()
-while [ $# -gt 0 ]; do
-  if [ "$1" = "--runs" ]; then
-    [ $# -ge 2 ] || die "--runs needs a value"
-    RUNS="$2"
-    shift 2
-    continue
-  fi
-  ARGS+=("$1")
-  shift
-done
+split_runs_option "$@"
 parse_common_args '2,16p' ${ARGS[@]+"${ARGS[@]}"}
 [ ${#LIST[@]} -gt 0 ] || LIST=(bench/geo/*.geo)
 command -v gmsh >/dev/null || die "gmsh not found (apt-get install -y gmsh)"
