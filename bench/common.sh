@@ -11,6 +11,10 @@ SHARED=../shared           # meshes and peers, beside the repository
 MESHES="$SHARED/meshes"
 PEERS="$SHARED/peers"
 PY=/usr/bin/python3        # the peers' checkers use Debian's numpy/scipy
+# Defaults of the common options (a script may change them before parse_common_args).
+THREADS=""
+DMO_BIN=""
+LIST=()
 
 # parse_common_args HELP_RANGE "$@": HELP_RANGE is the sed range of the script's usage header.
 parse_common_args() {

@@ -32,9 +32,6 @@ set -euo pipefail
 
 OUTDIR=out/peers
 BALL=0
-THREADS=""
-DMO_BIN=""
-LIST=()
 SLIDE=0
 extra_option() { case "$1" in --ball) BALL=1 ;; --slide) SLIDE=1 ;; *) return 1 ;; esac; }
 parse_common_args '2,27p' "$@"

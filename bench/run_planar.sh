@@ -20,9 +20,6 @@ set -euo pipefail
 . "$(dirname "$0")/common.sh"
 
 OUTDIR=out/planar
-THREADS=""
-DMO_BIN=""
-LIST=()
 parse_common_args '2,18p' "$@"
 [ ${#LIST[@]} -gt 0 ] || LIST=(transition4to1.off annulus_jittered.off lquad_jittered.off)
 [ -x "$PY" ] || die "$PY not found"

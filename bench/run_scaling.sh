@@ -18,9 +18,7 @@ set -euo pipefail
 . "$(dirname "$0")/common.sh"
 GEO=../shared/meshes/generated/holed_ball.geo
 OUTDIR=out/scaling
-DMO_BIN=""
 THREADS="1 2"
-LIST=()
 parse_common_args '2,17p' "$@"
 SIZES=("${LIST[@]}")
 [ ${#SIZES[@]} -gt 0 ] || SIZES=(0.068 0.04 0.025 0.0147)

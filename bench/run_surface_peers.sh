@@ -47,10 +47,7 @@ set -euo pipefail
 . "$(dirname "$0")/common.sh"
 
 OUTDIR=out/surface_peers
-THREADS=""
-DMO_BIN=""
 FEATURE_ANGLE=40
-LIST=()
 parse_common_args '2,42p' "$@"
 [ ${#LIST[@]} -gt 0 ] || LIST=(fandisk_aimatshape.off joint.obj input_wheel.off rocker-arm.off)
 

@@ -19,9 +19,6 @@ set -euo pipefail
 . "$(dirname "$0")/common.sh"
 
 OUTDIR=out/throughput
-THREADS=""
-DMO_BIN=""
-LIST=()
 split_runs_option "$@"
 parse_common_args '2,18p' ${ARGS[@]+"${ARGS[@]}"}
 TETS=(cube_tet.msh sphere5k_tet.msh flat-tet-sphere.vtk tire.vtk hand_tet.mesh armadillo13k_tet.msh

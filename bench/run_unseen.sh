@@ -18,9 +18,6 @@ set -euo pipefail
 . "$(dirname "$0")/common.sh"
 
 OUTDIR=out/unseen
-THREADS=""
-DMO_BIN=""
-LIST=()
 split_runs_option "$@"
 parse_common_args '2,16p' ${ARGS[@]+"${ARGS[@]}"}
 [ ${#LIST[@]} -gt 0 ] || LIST=(bench/geo/*.geo)
