@@ -329,7 +329,7 @@ void SurfaceModel::build_feature_lines() {
     const std::size_t n = points_.size();
     line_.assign(n, -1);
     flen_.assign(2 * n, 0.0);
-    curve_.assign(static_cast<std::size_t>(std::count_if(frame_slot_.begin(), frame_slot_.end(), [](std::int32_t s) { return s >= 0; })), {});
+    curve_.assign(other_frames_.size(), {});  // one per frame slot
     auto is_feature = [&](std::int32_t v) { return v >= 0 && kind_[static_cast<std::size_t>(v)] == SurfaceVertexKind::Feature; };
     // Orient `cur` (reached from `prev`) so that its neighbour `forward_slot` continues away from prev.
     auto orient = [&](std::int32_t cur, std::int32_t prev, int forward_slot) {

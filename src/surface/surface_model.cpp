@@ -148,6 +148,7 @@ void SurfaceModel::finish(const SurfaceModelOptions& options, const std::vector<
     std::int32_t others = 0;
     for (std::size_t k = 0; k < n; ++k)
         if (kind_[k] != SurfaceVertexKind::Smooth && !vertex_faces_.row(k).empty()) frame_slot_[k] = others++;
+    other_frames_.assign(static_cast<std::size_t>(others), Frame{});
     build_feature_lines();
 
     // Scales: mean and max one-ring distance; a global mean for isolated vertices.
@@ -270,7 +271,6 @@ SurfaceModel::Patch SurfaceModel::fit_sector(std::size_t k, std::int32_t s, cons
 // Vertices are independent: fitted in parallel into fixed slots (deterministic).
 void SurfaceModel::build_frames_and_patches(const SurfaceModelOptions& options) {
     const std::size_t n = points_.size();
-    other_frames_.assign(static_cast<std::size_t>(std::count_if(frame_slot_.begin(), frame_slot_.end(), [](std::int32_t s) { return s >= 0; })), Frame{});
     patch_begin_.assign(n + 1, 0);
     for (std::size_t k = 0; k < n; ++k) patch_begin_[k + 1] = patch_begin_[k] + sector_count_[k];
     patches_.assign(static_cast<std::size_t>(patch_begin_[n]), Patch{});
