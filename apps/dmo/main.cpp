@@ -155,8 +155,10 @@ int run_optimize(const OptimizeArgs& a) {
     if (!a.surface.empty()) o.surface = std::make_shared<dmo::GivenSurface>(dmo::GivenSurface::parse(a.surface));
     o.progress = progress_line(!a.quiet);
 
-    // The input's summary only (the per-element values are not kept through the optimisation).
-    const dmo::QualityStats before = dmo::summarize(dmo::element_qualities(mesh, frame, o.metric), a.histogram);
+    // The input's summary only (the per-element values are not kept through the
+    // optimisation), from the qualities the optimizer evaluates anyway.
+    dmo::QualityStats before;
+    o.initial_qualities = [&](std::span<const double> q) { before = dmo::summarize(q, a.histogram); };
     const std::vector<dmo::Vec3> input_points = mesh.points;  // for the geometry report (not a whole copy)
     const dmo::OptimizeReport r = dmo::optimize(mesh, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,6 +6,7 @@
 // re-centred without shrinking when the best candidate lies on its border.
 #include <cstddef>
 #include <functional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,6 +85,11 @@ struct OptimizeOptions {
     bool active_set = true;             ///< re-optimise only vertices whose one-ring moved (exact)
     /// Called after every sweep with (sweep, min quality, mean quality); may be empty.
     std::function<void(int, double, double)> progress;
+    /// Called once, before the first sweep, with the quality of every element of
+    /// the optimised type in the input's element order (the values
+    /// element_qualities() gives for the input; `user_metric`'s when set), so
+    /// that a caller summarising the input need not evaluate it again; may be empty.
+    std::function<void(std::span<const double>)> initial_qualities;
 };
 
 struct SweepRecord {

@@ -40,7 +40,9 @@ std::vector<std::int32_t> spatial_order(const std::vector<Vec3>& points) {
     return order;
 }
 
-Mesh renumbered(const Mesh& mesh, const std::vector<std::int32_t>& order) {
+Mesh renumbered(const Mesh& mesh, const std::vector<std::int32_t>& order, std::vector<std::int32_t>* element_order) {
+    if (element_order) element_order->clear();
+    std::size_t primary_before = 0;  // primary-type elements of the blocks before this one
     std::vector<std::int32_t> rank(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) rank[static_cast<std::size_t>(order[i])] = static_cast<std::int32_t>(i);
     Mesh out;
@@ -93,6 +95,9 @@ Mesh renumbered(const Mesh& mesh, const std::vector<std::int32_t>& order) {
             if (!b.ref.empty()) sorted.ref[i] = b.ref[e];
             if (!b.entity.empty()) sorted.entity[i] = b.entity[e];
         }
+        if (element_order)
+            for (std::size_t i = 0; i < m; ++i) element_order->push_back(static_cast<std::int32_t>(primary_before + by_key[i]));
+        primary_before += m;
         out.blocks.push_back(std::move(sorted));
     }
     return out;

@@ -353,8 +353,10 @@ private:
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+// `element_order`: the input index of each element (renumbered() reorders
+// them), for the initial_qualities callback; empty when their order is the input's.
 OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std::chrono::steady_clock::time_point t0,
-                                 OptimizeReport report) {
+                                 OptimizeReport report, std::vector<std::int32_t> element_order) {
     PhaseClock clock(report);
     Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}, {}};
     check_mesh(mesh, c.frame, options);
@@ -406,6 +408,16 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     report.threads = threads;
 
     std::vector<double> q = qualities(c);
+    if (options.initial_qualities) {
+        if (element_order.size() == q.size()) {
+            std::vector<double> input_order(q.size());
+            for (std::size_t e = 0; e < q.size(); ++e) input_order[static_cast<std::size_t>(element_order[e])] = q[e];
+            element_order = {};
+            options.initial_qualities(input_order);
+        } else {
+            options.initial_qualities(q);
+        }
+    }
     report.inverted_before = count_inverted(q);
     // Progress is judged on the elements a move can change: those with a movable vertex.
     std::vector<std::uint8_t> changeable(c.topology.element_count(), 0);
@@ -568,10 +580,11 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     validate(mesh, "mesh");
     // Work in a cache-friendly vertex order; the caller's numbering is kept.
     const std::vector<std::int32_t> order = spatial_order(mesh.points);
-    Mesh work = renumbered(mesh, order);
+    std::vector<std::int32_t> element_order;
+    Mesh work = renumbered(mesh, order, options.initial_qualities ? &element_order : nullptr);
     OptimizeReport start;
     start.setup_phases.emplace_back("validate_renumber", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    OptimizeReport report = optimize_in_order(work, options, t0, std::move(start));
+    OptimizeReport report = optimize_in_order(work, options, t0, std::move(start), std::move(element_order));
     for (std::size_t i = 0; i < order.size(); ++i) mesh.points[static_cast<std::size_t>(order[i])] = work.points[i];
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report;

@@ -189,6 +189,32 @@ TEST(Optimizer, MirroredTetConventionIsDetected) {
     EXPECT_EQ(b.blocks[0].nodes, b_input.blocks[0].nodes);  // connectivity restored as given
 }
 
+// The CLI summarises the input from these values instead of evaluating it
+// again: they must be exactly what element_qualities() gives for the input.
+TEST(Optimizer, InitialQualitiesAreTheInputsElementQualities) {
+    Mesh mirrored = test::jittered_tet_cube(3, 0.3);
+    for (std::size_t e = 0; e < mirrored.blocks[0].size(); ++e)
+        std::swap(mirrored.blocks[0].nodes[4 * e + 1], mirrored.blocks[0].nodes[4 * e + 2]);
+    const std::vector<Mesh> meshes = {test::jittered_tet_cube(3, 0.3), mirrored, test::jittered_square(5, 0.3, false),
+                                      test::jittered_square(5, 0.3, true), test::jittered_icosphere(2, 0.2)};
+    for (Metric metric : {Metric::MeanRatio, Metric::ScaledJacobian, Metric::MinAngle}) {
+        for (const Mesh& input : meshes) {
+            Mesh m = input;
+            OptimizeOptions o = quick(1);
+            o.metric = metric;
+            int calls = 0;
+            std::vector<double> seen;
+            o.initial_qualities = [&](std::span<const double> q) {
+                ++calls;
+                seen.assign(q.begin(), q.end());
+            };
+            optimize(m, o);
+            EXPECT_EQ(calls, 1);
+            EXPECT_EQ(seen, element_qualities(input, metric)) << metric_name(metric);
+        }
+    }
+}
+
 TEST(Optimizer, UntanglesAnInvertedTriangle) {
     Mesh m = test::jittered_square(6, 0.0, false);
     // Push one interior vertex across its neighbours: some triangles invert.
