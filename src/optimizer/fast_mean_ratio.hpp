@@ -85,9 +85,9 @@ public:
     }
 
     /// Running minima over the elements of candidates i0..i0+B-1 (worst
-    /// elements first), stopping once all are below `floor`.
+    /// elements first), stopping once all are below `floor`; false then.
     template <std::size_t B>
-    void minima(std::size_t i0, float floor, float* __restrict best) const {
+    bool minima(std::size_t i0, float floor, float* __restrict best) const {
         const float* __restrict yx = batch_.x.data() + i0;
         const float* __restrict yy = batch_.y.data() + i0;
         const float* __restrict yz = batch_.z.data() + i0;
@@ -104,8 +104,9 @@ public:
                 const float value = score_f(measure, sum_l2);
                 best[i] = value < best[i] ? value : best[i];  // branch-free select keeps the loop vectorisable
             }
-            if (!any_alive<B>(best, floor)) return;
+            if (!any_alive<B>(best, floor)) return false;
         }
+        return true;
     }
 
     /// Mean ratio from a comparable score (for reporting and tests).

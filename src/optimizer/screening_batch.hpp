@@ -120,10 +120,13 @@ struct ScreenedWinner {
 
 /// Screens `count` candidates in blocks of B. `eval.template minima<L>(i0,
 /// floor, best)` writes the running minima of candidates i0..i0+L-1 and may
-/// stop early once all are below `floor`: a candidate's minimum over the
-/// elements only decreases, so it can no longer win. With `only_best` the floor
-/// rises to the best candidate so far (only the winner is needed); otherwise
-/// every candidate at or above the floor gets its exact screened value in `out`.
+/// stop early once all are below `floor`, returning false: a candidate's
+/// minimum over the elements only decreases, so it can no longer win. With
+/// `only_best` the floor rises to the best candidate so far (only the winner
+/// is needed), and a block that stopped early is not looked at again (most
+/// blocks: the candidate-by-candidate look costs more than their screening);
+/// otherwise every candidate at or above the floor gets its exact screened
+/// value in `out`.
 template <std::size_t B, class Evaluator>
 ScreenedWinner screen_candidates(const Evaluator& eval, std::size_t count, double floor, bool only_best,
                                  double* out = nullptr) {
@@ -138,14 +141,10 @@ ScreenedWinner screen_candidates(const Evaluator& eval, std::size_t count, doubl
         if (only_best) f = std::max(f, w.value);
     };
     std::size_t i0 = 0;
-    for (; i0 + B <= count; i0 += B) {
-        eval.template minima<B>(i0, f, best);
-        take(i0, B);
-    }
-    for (; i0 < count; ++i0) {
-        eval.template minima<1>(i0, f, best);
-        take(i0, 1);
-    }
+    for (; i0 + B <= count; i0 += B)
+        if (eval.template minima<B>(i0, f, best) || out) take(i0, B);
+    for (; i0 < count; ++i0)
+        if (eval.template minima<1>(i0, f, best) || out) take(i0, 1);
     return w;
 }
 
