@@ -48,8 +48,10 @@ public:
         const int nodes = topology.nodes;
         for (std::int32_t e : topology.vertex_elements.row(v)) {
             const std::int32_t* el = &topology.elements[static_cast<std::size_t>(e) * nodes];
-            int slot = 0;
-            while (el[slot] != v) ++slot;
+            // The vertex's place in the element, without a branch (it is anywhere: a
+            // search loop mispredicts on most elements).
+            int slot = (el[1] == v) + 2 * (el[2] == v);
+            if constexpr (Type == ElementType::Tetrahedron) slot += 3 * (el[3] == v);
             if constexpr (Type == ElementType::Tetrahedron) {
                 // Even permutations bringing the vertex first keep the orientation.
                 static constexpr int others[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
