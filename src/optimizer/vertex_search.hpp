@@ -64,20 +64,22 @@ inline int argmax(const std::vector<double>& q, int count) {
     return best;
 }
 
-/// The K largest finite-or-not values above -infinity, best first (ties: lower
+/// The K largest values above -infinity (NaN never), best first (ties: lower
 /// index), as (value, index) in `out`; returns how many. The order is that of
 /// K successive argmax() calls.
 template <int K>
 int best_few(const std::vector<double>& q, int count, std::array<std::pair<double, int>, K>& out) {
-    // Local arrays (no aliasing with q: the K-th value stays in a register).
+    constexpr double kNone = -std::numeric_limits<double>::infinity();
+    // One pass, inserting into the sorted best K (local arrays: no aliasing
+    // with q, the K-th value stays in a register).
     std::array<double, K> value{};
     std::array<int, K> index{};
     int found = 0;
-    double worst = -std::numeric_limits<double>::infinity();  // the K-th value once K are found
+    double worst = kNone;  // the K-th value once K are found
     const double* data = q.data();
     for (int idx = 0; idx < count; ++idx) {
         const double v = data[idx];
-        if (!(v > worst) && (found == K || v == -std::numeric_limits<double>::infinity())) continue;
+        if (!(v > worst) && (found == K || !(v > kNone))) continue;
         int at = found < K ? found++ : K - 1;
         while (at > 0 && v > value[static_cast<std::size_t>(at - 1)]) {  // strict: an equal earlier index stays ahead
             value[static_cast<std::size_t>(at)] = value[static_cast<std::size_t>(at - 1)];

@@ -55,6 +55,24 @@ TEST(BestFew, MatchesSuccessiveArgmaxWithTiesAndExclusions) {
     }
 }
 
+// A NaN score (a degenerate candidate) is never picked, wherever it stands.
+TEST(BestFew, NanIsNeverPicked) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int count : {3, 8, 16, 17, 64, 128, 200}) {
+        std::vector<double> q(static_cast<std::size_t>(count)), clean(q.size());
+        for (int i = 0; i < count; ++i) {
+            const bool bad = i % 3 == 0;  // index 0 too: argmax would stick to it
+            q[static_cast<std::size_t>(i)] = bad ? nan : static_cast<double>((i * 7) % 11);
+            clean[static_cast<std::size_t>(i)] = bad ? kNone : q[static_cast<std::size_t>(i)];
+        }
+        std::array<std::pair<double, int>, 8> top{};
+        const int found = best_few<8>(q, count, top);
+        const auto want = successive_argmax<8>(clean);
+        ASSERT_EQ(found, static_cast<int>(want.size())) << "count " << count;
+        for (int r = 0; r < found; ++r) EXPECT_EQ(top[static_cast<std::size_t>(r)], want[static_cast<std::size_t>(r)]) << "count " << count;
+    }
+}
+
 TEST(BestFew, FewerValuesThanKAndAllExcluded) {
     expect_same<8>({0.5, kNone, 0.25});
     expect_same<8>(std::vector<double>(64, kNone));
