@@ -87,6 +87,25 @@ if command -v python3 >/dev/null; then
 fi
 
 check quality-json 0 "$DMO" quality "$DATA/cube_tet.msh" --json --worst 3
+
+# The report's "before" (taken from the optimizer's own evaluation of the
+# input) is what `dmo quality` says of the input: tets, surface triangles, quads.
+for mesh in cube_tet.msh hemisphere.off lquad_jittered.off; do
+    ext="${mesh##*.}"
+    check "before-$mesh" 0 "$DMO" optimize "$DATA/$mesh" -o "$T/b.$ext" --iterations 2 -q --report "$T/b.json"
+    "$DMO" quality "$DATA/$mesh" --json >"$T/q.json" 2>/dev/null
+    if command -v python3 >/dev/null; then
+        python3 - "$T/b.json" "$T/q.json" "$mesh" <<'PY' || fails=$((fails + 1))
+import json, sys
+before, quality = json.load(open(sys.argv[1]))["before"], json.load(open(sys.argv[2]))
+shared = [k for k in before if k in quality]
+assert {"min", "mean", "percentiles", "histogram", "inverted"} <= set(shared), shared
+for k in shared:
+    assert before[k] == quality[k], (sys.argv[3], k, before[k], quality[k])
+print("ok   before-equals-quality", sys.argv[3])
+PY
+    fi
+done
 check convert 0 "$DMO" convert "$DATA/cube_tet.msh" "$T/c.mesh"
 
 # Every malformed input: exit 3, a message naming the file, no output, no crash.
