@@ -154,6 +154,7 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
         constexpr bool constrained = requires(const Space& s, const Vec3& x) { s.admissible(x); };
         int best = -1;
         double screened = -std::numeric_limits<double>::infinity();
+        bool screened_exactly = false;  // `screened` is already the full-precision value
         if constexpr (!constrained && requires(const Space& s, Evaluator& e, const GridOffsets<D>& o) {
                           s.axis(0);
                           e.template grid_best<D>(s.origin, o, 1, 0.0);
@@ -220,6 +221,7 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
                 }
                 best = i;
                 screened = top[static_cast<std::size_t>(r)].first;
+                screened_exactly = true;
                 break;
             }
         } else {
@@ -240,9 +242,9 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
             screened = scratch.qualities[static_cast<std::size_t>(best)];
         }
         // The screened winner is accepted only if it strictly improves in full precision.
-        const double verified = best >= 0 && screened > -std::numeric_limits<double>::infinity()
-                                    ? eval.exact(scratch.positions[static_cast<std::size_t>(best)])
-                                    : result.quality;
+        const double verified = best < 0 || !(screened > -std::numeric_limits<double>::infinity()) ? result.quality
+                                : screened_exactly ? screened
+                                                   : eval.exact(scratch.positions[static_cast<std::size_t>(best)]);
         if (verified > result.quality) {
             result.improved = true;
             result.quality = verified;
