@@ -57,7 +57,8 @@ public:
     double to_quality(double s) const { return s; }
     double exact(const Vec3& x) { return at(x); }
     /// Exact values for every candidate (the floor is not used: the general
-    /// path is the reference).
+    /// path is the reference), so a winner need not be evaluated again.
+    static constexpr bool kExactBatch = true;
     void batch(const Vec3* xs, int count, double* out, double /*floor*/ = 0, bool /*only_best*/ = false) {
         for (int i = 0; i < count; ++i) out[i] = at(xs[i]);
     }

@@ -9,6 +9,8 @@
 //                                                           with `only_best` below an earlier candidate, may
 //                                                           be reported with any value below that bound
 //   double exact(const Vec3& x) ;                          vertex quality at x at full precision
+// and may declare `static constexpr bool kExactBatch = true` when batch()
+// values are already exact() values (then a winner is not evaluated again);
 // and a space may provide `bool admissible(const Vec3&) const`: a screened
 // winner that is not admissible is dropped for the next best.
 #include <algorithm>
@@ -240,6 +242,7 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
                 }
             }
             screened = scratch.qualities[static_cast<std::size_t>(best)];
+            if constexpr (requires { Evaluator::kExactBatch; }) screened_exactly = Evaluator::kExactBatch;
         }
         // The screened winner is accepted only if it strictly improves in full precision.
         const double verified = best < 0 || !(screened > -std::numeric_limits<double>::infinity()) ? result.quality
