@@ -35,7 +35,7 @@ public:
         elements_.clear();
         for (std::int32_t e : topology.vertex_elements.row(v)) {
             const std::int32_t* el = &topology.elements[3 * static_cast<std::size_t>(e)];
-            const int slot = (el[1] == v) + 2 * (el[2] == v);  // branch-free: the place is anywhere
+            const int slot = (el[0] != v) * (1 + (el[1] != v));  // the first place, branch-free: it is anywhere
             static constexpr int next[3] = {1, 2, 0}, after[3] = {2, 0, 1};
             const Vec3 a = points[el[next[slot]]] - origin_, b = points[el[after[slot]]] - origin_;
             const Vec3 n = element_normals ? (*element_normals)[static_cast<std::size_t>(e)] : normal;

@@ -113,7 +113,7 @@ public:
         std::vector<std::int32_t>& ids = fan.neighbor_ids;  // distinct (fans are small: linear search)
         for (std::int32_t f : faces) {
             const std::size_t i = 3 * static_cast<std::size_t>(f);
-            const int slot = (triangles_[i + 1] == v) + 2 * (triangles_[i + 2] == v);  // branch-free
+            const int slot = (triangles_[i] != v) * (1 + (triangles_[i + 1] != v));  // the first place, branch-free
             static constexpr int next[3] = {1, 2, 0}, after[3] = {2, 0, 1};
             const std::int32_t a = triangles_[i + static_cast<std::size_t>(next[slot])], b = triangles_[i + static_cast<std::size_t>(after[slot])];
             fan.corners.push_back({current[a], current[b]});

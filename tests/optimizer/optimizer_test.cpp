@@ -215,6 +215,39 @@ TEST(Optimizer, InitialQualitiesAreTheInputsElementQualities) {
     }
 }
 
+// Degenerate input: an element that names a vertex twice (its vertices are
+// held as non-manifold) must neither crash the run (the sanitizer build runs
+// this too) nor make anything worse.
+TEST(Optimizer, ElementNamingAVertexTwiceIsHarmless) {
+    const auto inside = [](const Vec3& p) {
+        return p[0] > 0 && p[0] < 1 && p[1] > 0 && p[1] < 1 && p[2] > 0 && p[2] < 1;
+    };
+    Mesh tet = test::jittered_tet_cube(3, 0.2);
+    auto& c = tet.blocks[0].nodes;
+    // Interior vertices repeated: (a, b, v, v) and (a, v, b, v).
+    bool late = false, early = false;
+    for (std::size_t e = 0; e < tet.blocks[0].size() && !(late && early); ++e) {
+        std::int32_t* el = &c[4 * e];
+        if (!late && inside(tet.points[static_cast<std::size_t>(el[2])])) el[3] = el[2], late = true;
+        else if (!early && inside(tet.points[static_cast<std::size_t>(el[1])])) el[3] = el[1], early = true;
+    }
+    ASSERT_TRUE(late && early);
+    Mesh sphere = test::jittered_icosphere(2, 0.1);
+    sphere.blocks[0].nodes[2] = sphere.blocks[0].nodes[1];  // (a, v, v): a collapsed edge
+    for (Mesh* m : {&tet, &sphere}) {
+        const double before = min_quality(*m);
+        OptimizeOptions o = quick(2);
+        try {
+            const OptimizeReport r = optimize(*m, o);
+            EXPECT_GE(min_quality(*m), before);
+            EXPECT_GT(r.vertex_updates, 0u);
+            EXPECT_GT(r.vertices.non_manifold, 0u);
+        } catch (const InputError&) {
+            // refusing the mesh with a message is fine too
+        }
+    }
+}
+
 TEST(Optimizer, UntanglesAnInvertedTriangle) {
     Mesh m = test::jittered_square(6, 0.0, false);
     // Push one interior vertex across its neighbours: some triangles invert.
