@@ -17,6 +17,7 @@
 #include <limits>
 #include <vector>
 
+#include "mesh/element_slot.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/vec.hpp"
 #include "optimizer/screening_batch.hpp"
@@ -48,11 +49,7 @@ public:
         const int nodes = topology.nodes;
         for (std::int32_t e : topology.vertex_elements.row(v)) {
             const std::int32_t* el = &topology.elements[static_cast<std::size_t>(e) * nodes];
-            // The vertex's (first) place in the element, without a branch (it is
-            // anywhere: a search loop mispredicts on most elements).
-            int slot;
-            if constexpr (Type == ElementType::Tetrahedron) slot = (el[0] != v) * (1 + (el[1] != v) * (1 + (el[2] != v)));
-            else slot = (el[0] != v) * (1 + (el[1] != v));
+            const int slot = first_slot<Type == ElementType::Tetrahedron ? 4 : 3>(el, v);
             if constexpr (Type == ElementType::Tetrahedron) {
                 // Even permutations bringing the vertex first keep the orientation.
                 static constexpr int others[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};

@@ -13,6 +13,7 @@
 #include <limits>
 #include <vector>
 
+#include "mesh/element_slot.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/vec.hpp"
 #include "optimizer/screening_batch.hpp"
@@ -35,9 +36,8 @@ public:
         elements_.clear();
         for (std::int32_t e : topology.vertex_elements.row(v)) {
             const std::int32_t* el = &topology.elements[3 * static_cast<std::size_t>(e)];
-            const int slot = (el[0] != v) * (1 + (el[1] != v));  // the first place, branch-free: it is anywhere
-            static constexpr int next[3] = {1, 2, 0}, after[3] = {2, 0, 1};
-            const Vec3 a = points[el[next[slot]]] - origin_, b = points[el[after[slot]]] - origin_;
+            const int slot = first_slot<3>(el, v);
+            const Vec3 a = points[el[(slot + 1) % 3]] - origin_, b = points[el[(slot + 2) % 3]] - origin_;
             const Vec3 n = element_normals ? (*element_normals)[static_cast<std::size_t>(e)] : normal;
             elements_.push_back({cross(a, b), b - a, n, a + b, norm2(a) + norm2(b) + norm2(b - a)});
         }

@@ -151,7 +151,8 @@ ScreenedWinner screen_candidates(const Evaluator& eval, std::size_t count, doubl
 /// The screening entry points shared by the fast evaluators. `Derived`
 /// provides `static constexpr float kQuadratic` (the |y|^2 coefficient of
 /// sum l^2) and `template <std::size_t B> bool minima(i0, floor, best) const`
-/// over `batch_` (false: all stopped below the floor), and sets `origin_` and `inv_scale_` when it gathers a vertex.
+/// over `batch_` (false: all stopped below the floor), and sets `origin_` and
+/// `inv_scale_` when it gathers a vertex.
 template <class Derived>
 class ScreenedEvaluator {
 public:

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "geometry/point_triangle.hpp"
+#include "mesh/element_slot.hpp"
 #include "mesh/keep_if_new.hpp"
 #include "mesh/topology.hpp"
 #include "parallel/thread_count.hpp"
@@ -113,9 +114,8 @@ public:
         std::vector<std::int32_t>& ids = fan.neighbor_ids;  // distinct (fans are small: linear search)
         for (std::int32_t f : faces) {
             const std::size_t i = 3 * static_cast<std::size_t>(f);
-            const int slot = (triangles_[i] != v) * (1 + (triangles_[i + 1] != v));  // the first place, branch-free
-            static constexpr int next[3] = {1, 2, 0}, after[3] = {2, 0, 1};
-            const std::int32_t a = triangles_[i + static_cast<std::size_t>(next[slot])], b = triangles_[i + static_cast<std::size_t>(after[slot])];
+            const int slot = first_slot<3>(&triangles_[i], v);
+            const std::int32_t a = triangles_[i + static_cast<std::size_t>((slot + 1) % 3)], b = triangles_[i + static_cast<std::size_t>((slot + 2) % 3)];
             fan.corners.push_back({current[a], current[b]});
             fan.face_ids.push_back(f);
             for (std::int32_t w : {a, b}) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dmo/error.hpp"
+#include "mesh/element_slot.hpp"
 #include "mesh/keep_if_new.hpp"
 #include "mesh/vec.hpp"
 #include "parallel/thread_count.hpp"
@@ -183,7 +184,7 @@ namespace {
 
 // Position of k in oriented triangle t and the two following vertices (a, b).
 void corner_of(const std::int32_t* t, std::int32_t k, std::int32_t& a, std::int32_t& b) {
-    const int i = t[0] == k ? 0 : t[1] == k ? 1 : 2;
+    const int i = first_slot<3>(t, k);
     a = t[(i + 1) % 3];
     b = t[(i + 2) % 3];
 }
