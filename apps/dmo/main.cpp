@@ -17,6 +17,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 
 #include "dmo/error.hpp"
 #include "dmo/geometry.hpp"
@@ -159,6 +160,8 @@ int run_optimize(const OptimizeArgs& a) {
     // optimisation), from the qualities the optimizer evaluates anyway.
     dmo::QualityStats before;
     o.initial_qualities = [&](std::span<const double> q) { before = dmo::summarize(q, a.histogram); };
+    std::optional<std::vector<std::int32_t>> surface;  // for the geometry report, from the optimizer's topology
+    o.surface_triangles = [&](std::span<const std::int32_t> t) { surface.emplace(t.begin(), t.end()); };
     const std::vector<dmo::Vec3> input_points = mesh.points;  // for the geometry report (not a whole copy)
     const dmo::OptimizeReport r = dmo::optimize(mesh, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -166,7 +169,8 @@ int run_optimize(const OptimizeArgs& a) {
     const std::vector<double> q_after = dmo::element_qualities(mesh, frame, o.metric);
     const dmo::QualityStats after = dmo::summarize(q_after, a.histogram);
 
-    const dmo::GeometryChange geometry = dmo::compare_geometry(input_points, mesh);
+    const dmo::GeometryChange geometry =
+        surface ? dmo::compare_geometry(input_points, mesh, *surface) : dmo::compare_geometry(input_points, mesh);
     dmo::WriteOptions w = wopt;
     w.cell_quality = q_after;
     w.cell_quality_name = dmo::metric_name(o.metric);

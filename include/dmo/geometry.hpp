@@ -2,6 +2,7 @@
 // How much an optimisation changed the geometry: the two-sided distance
 // between the input and output surfaces (the boundary faces of a tet mesh, or
 // the surface mesh itself) and the volume change.
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -25,5 +26,16 @@ GeometryChange compare_geometry(const Mesh& before, const Mesh& after);
 /// The same with only the input positions kept (the connectivity is `after`'s),
 /// so that a caller need not hold a copy of the whole input mesh.
 GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after);
+
+/// The same with the surface to measure given (3 vertex indices per triangle,
+/// as surface_triangles() or OptimizeOptions::surface_triangles give it): a tet
+/// mesh's topology is then not derived again. Throws InputError on an index
+/// out of range or a length not a multiple of 3.
+GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after,
+                                const std::vector<std::int32_t>& surface);
+
+/// The triangles of a mesh's surface: a tet mesh's boundary facets (oriented
+/// outwards), a triangle mesh's triangles, each quad as two triangles.
+std::vector<std::int32_t> surface_triangles(const Mesh& mesh);
 
 }  // namespace dmo

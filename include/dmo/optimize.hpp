@@ -5,6 +5,7 @@
 // minimum over its elements); the grid shrinks by 2/(n-1) per level and is
 // re-centred without shrinking when the best candidate lies on its border.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <string>
@@ -90,6 +91,14 @@ struct OptimizeOptions {
     /// element_qualities() gives for the input; `user_metric`'s when set), so
     /// that a caller summarising the input need not evaluate it again; may be empty.
     std::function<void(std::span<const double>)> initial_qualities;
+    /// Called once, during the set-up, with the surface the geometry report
+    /// measures, in the input's vertex numbering (3 indices per triangle): a tet
+    /// mesh's boundary facets oriented outwards, a triangle mesh's triangles, each
+    /// quad as two triangles; the triangles surface_triangles() gives. A caller
+    /// comparing the geometry (compare_geometry) then need not derive the
+    /// topology again, which for tets costs as much as the optimiser's own set-up
+    /// step. May be empty.
+    std::function<void(std::span<const std::int32_t>)> surface_triangles;
 };
 
 struct SweepRecord {

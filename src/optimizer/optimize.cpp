@@ -355,13 +355,20 @@ private:
 
 // `element_order`: the input index of each element (renumbered() reorders
 // them), for the initial_qualities callback; empty when their order is the input's.
+// `input_vertex`: the input index of each vertex, for the surface_triangles callback.
 OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std::chrono::steady_clock::time_point t0,
-                                 OptimizeReport report, std::vector<std::int32_t> element_order) {
+                                 OptimizeReport report, std::vector<std::int32_t> element_order,
+                                 const std::vector<std::int32_t>& input_vertex) {
     PhaseClock clock(report);
     Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}, {}};
     check_mesh(mesh, c.frame, options);
     // `mesh` is optimize()'s working copy: its tets move into the topology.
     c.topology = build_topology(c.frame.type, take_oriented_elements(mesh, c.frame), mesh.points.size());
+    if (options.surface_triangles) {
+        std::vector<std::int32_t> surface = surface_triangles(c.topology);
+        for (std::int32_t& v : surface) v = input_vertex.empty() ? v : input_vertex[static_cast<std::size_t>(v)];
+        options.surface_triangles(surface);
+    }
     clock.lap("topology");
     c.roles = assign_roles(mesh, c.topology, c.frame, options);
     clock.lap("roles");
@@ -584,7 +591,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     Mesh work = renumbered(mesh, order, options.initial_qualities ? &element_order : nullptr);
     OptimizeReport start;
     start.setup_phases.emplace_back("validate_renumber", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    OptimizeReport report = optimize_in_order(work, options, t0, std::move(start), std::move(element_order));
+    OptimizeReport report = optimize_in_order(work, options, t0, std::move(start), std::move(element_order), order);
     for (std::size_t i = 0; i < order.size(); ++i) mesh.points[static_cast<std::size_t>(order[i])] = work.points[i];
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "dmo/error.hpp"
 #include "dmo/quality.hpp"
 #include "mesh/mesh_utils.hpp"
 #include "mesh/topology.hpp"
@@ -32,15 +34,29 @@ GeometryChange compare_geometry(const Mesh& before, const Mesh& after) {
 }
 
 GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after) {
+    return compare_geometry(before_points, after, surface_triangles(after));
+}
+
+std::vector<std::int32_t> surface_triangles(const Mesh& mesh) {
+    const MeshFrame frame = detect_frame(mesh);
+    return surface_triangles(build_topology(frame.type, oriented_elements(mesh, frame), mesh.points.size()));
+}
+
+GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after,
+                                const std::vector<std::int32_t>& tris) {
+    if (tris.size() % 3 != 0) throw InputError("compare_geometry: the surface's index count is not a multiple of 3");
+    const auto n = static_cast<std::int64_t>(std::min(before_points.size(), after.points.size()));
+    for (std::int32_t v : tris)
+        if (v < 0 || v >= n)
+            throw InputError("compare_geometry: surface vertex " + std::to_string(v) + " out of range (" +
+                             std::to_string(n) + " vertices)");
     GeometryChange g;
     // Element kind and orientation from the output: the connectivity is the
     // same, and the optimiser never inverts an element.
     const MeshFrame frame = detect_frame(after);
-    const Topology t = build_topology(frame.type, oriented_elements(after, frame), after.points.size());
     g.diagonal = bounding_diagonal(before_points);
     for (std::size_t v = 0; v < before_points.size() && v < after.points.size(); ++v)
         g.max_vertex_move = std::max(g.max_vertex_move, norm(after.points[v] - before_points[v]));
-    const std::vector<std::int32_t> tris = surface_triangles(t);
     if (frame.planar) {
         // Planar meshes: the boundary polyline is what can move; compare areas.
         const double a0 = signed_area(before_points, tris, frame.normal), a1 = signed_area(after.points, tris, frame.normal);
@@ -52,11 +68,16 @@ GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Me
         g.mean_distance = d.mean_distance;
     }
     if (frame.type == ElementType::Tetrahedron) {
-        const double v0 = tet_volume(before_points, t.elements);
-        if (v0 != 0) g.relative_volume = tet_volume(after.points, t.elements) / v0;
-    } else if (!frame.planar && t.boundary_facets.empty() && t.non_manifold_facets == 0) {
-        const double v0 = enclosed_volume(before_points, tris);
-        if (std::abs(v0) > 0) g.relative_volume = enclosed_volume(after.points, tris) / v0;
+        const std::vector<std::int32_t> tets = oriented_elements(after, frame);
+        const double v0 = tet_volume(before_points, tets);
+        if (v0 != 0) g.relative_volume = tet_volume(after.points, tets) / v0;
+    } else if (!frame.planar) {
+        // A closed surface (every edge in two triangles, none in more) encloses a volume.
+        const Topology t = build_topology(ElementType::Triangle, tris, after.points.size());
+        if (t.boundary_facets.empty() && t.non_manifold_facets == 0) {
+            const double v0 = enclosed_volume(before_points, tris);
+            if (std::abs(v0) > 0) g.relative_volume = enclosed_volume(after.points, tris) / v0;
+        }
     }
     return g;
 }

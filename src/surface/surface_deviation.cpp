@@ -82,74 +82,73 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
 TriangleDistance::TriangleDistance(const std::vector<Vec3>& points, const std::vector<std::int32_t>& triangles) {
     const std::size_t faces = triangles.size() / 3;
     slot_of_.assign(faces, -1);
-    tris_.reserve(faces);
+    // The tree is built over the kept triangles' centroids first; their corners
+    // are then stored once, in tree order (leaves contiguous in memory).
+    std::vector<Vec3> centroids;
+    centroids.reserve(faces);
     ids_.reserve(faces);
     for (std::size_t f = 0; f < faces; ++f) {
         const std::int32_t* t = &triangles[3 * f];
         if (degenerate_indices(t)) continue;
-        slot_of_[f] = static_cast<std::int32_t>(tris_.size());
-        tris_.push_back({points[static_cast<std::size_t>(t[0])], points[static_cast<std::size_t>(t[1])],
-                         points[static_cast<std::size_t>(t[2])]});
+        centroids.push_back((1.0 / 3.0) * (points[static_cast<std::size_t>(t[0])] + points[static_cast<std::size_t>(t[1])] +
+                                           points[static_cast<std::size_t>(t[2])]));
         ids_.push_back(static_cast<std::int32_t>(f));
     }
-    if (tris_.empty()) return;
-    order_.resize(tris_.size());
-    centroids_.resize(tris_.size());
-    for (std::size_t i = 0; i < order_.size(); ++i) {
-        order_[i] = static_cast<std::int32_t>(i);
-        centroids_[i] = (1.0 / 3.0) * (tris_[i][0] + tris_[i][1] + tris_[i][2]);
-    }
-    nodes_.reserve(node_count(static_cast<std::int32_t>(tris_.size()), 0));
+    if (ids_.empty()) return;
+    std::vector<std::int32_t> order(ids_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::int32_t>(i);
+    const auto corner = [&](std::int32_t kept, int k) -> const Vec3& {
+        return points[static_cast<std::size_t>(triangles[3 * static_cast<std::size_t>(ids_[static_cast<std::size_t>(kept)]) + static_cast<std::size_t>(k)])];
+    };
+    nodes_.reserve(node_count(static_cast<std::int32_t>(order.size()), 0));
     nodes_.emplace_back();
-    build(0, 0, static_cast<std::int32_t>(tris_.size()), 0);
-    // Store triangles in tree order, so that leaves are contiguous in memory.
-    std::vector<std::array<Vec3, 3>> tris(tris_.size());
-    std::vector<std::int32_t> ids(ids_.size());
-    for (std::size_t i = 0; i < order_.size(); ++i) {
-        const auto old = static_cast<std::size_t>(order_[i]);
-        tris[i] = tris_[old];
-        ids[i] = ids_[old];
-        slot_of_[static_cast<std::size_t>(ids_[old])] = static_cast<std::int32_t>(i);
+    build(order, centroids, corner, 0, 0, static_cast<std::int32_t>(order.size()), 0);
+    std::vector<std::int32_t> ids;
+    ids.reserve(order.size());
+    tris_.reserve(order.size());
+    for (std::int32_t kept : order) {
+        tris_.push_back({corner(kept, 0), corner(kept, 1), corner(kept, 2)});
+        slot_of_[static_cast<std::size_t>(ids_[static_cast<std::size_t>(kept)])] = static_cast<std::int32_t>(ids.size());
+        ids.push_back(ids_[static_cast<std::size_t>(kept)]);
     }
-    tris_ = std::move(tris);
     ids_ = std::move(ids);
-    centroids_.clear();
-    centroids_.shrink_to_fit();
-    order_.clear();
-    order_.shrink_to_fit();
 }
 
 // Median split of the centroids along their longest extent; boxes bottom-up.
-void TriangleDistance::build(std::int32_t slot, std::int32_t begin, std::int32_t end, int depth) {
+template <class Corner>
+void TriangleDistance::build(std::vector<std::int32_t>& order, const std::vector<Vec3>& centroids, const Corner& corner,
+                             std::int32_t slot, std::int32_t begin, std::int32_t end, int depth) {
     Node n;
     n.begin = begin;
     n.end = end;
     if (end - begin <= kLeafSize || depth >= 60) {
-        n.lo = n.hi = tris_[static_cast<std::size_t>(order_[static_cast<std::size_t>(begin)])][0];
+        n.lo = n.hi = corner(order[static_cast<std::size_t>(begin)], 0);
         for (std::int32_t i = begin; i < end; ++i)
-            for (const Vec3& p : tris_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])])
+            for (int k = 0; k < 3; ++k) {
+                const Vec3& p = corner(order[static_cast<std::size_t>(i)], k);
                 for (int c = 0; c < 3; ++c) n.lo[c] = std::min(n.lo[c], p[c]), n.hi[c] = std::max(n.hi[c], p[c]);
+            }
         nodes_[static_cast<std::size_t>(slot)] = n;
         return;
     }
     Vec3 clo = {kInf, kInf, kInf}, chi = {-kInf, -kInf, -kInf};
     for (std::int32_t i = begin; i < end; ++i) {
-        const Vec3& m = centroids_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
+        const Vec3& m = centroids[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])];
         for (int c = 0; c < 3; ++c) clo[c] = std::min(clo[c], m[c]), chi[c] = std::max(chi[c], m[c]);
     }
     int axis = 0;
     for (int c = 1; c < 3; ++c)
         if (chi[c] - clo[c] > chi[axis] - clo[axis]) axis = c;
     const std::int32_t mid = begin + (end - begin) / 2;
-    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end, [&](std::int32_t a, std::int32_t b) {
-        const double ca = centroids_[static_cast<std::size_t>(a)][axis], cb = centroids_[static_cast<std::size_t>(b)][axis];
+    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end, [&](std::int32_t a, std::int32_t b) {
+        const double ca = centroids[static_cast<std::size_t>(a)][axis], cb = centroids[static_cast<std::size_t>(b)][axis];
         return ca < cb || (ca == cb && a < b);
     });
     n.left = static_cast<std::int32_t>(nodes_.size());
     nodes_.emplace_back();
     nodes_.emplace_back();
-    build(n.left, begin, mid, depth + 1);
-    build(n.left + 1, mid, end, depth + 1);
+    build(order, centroids, corner, n.left, begin, mid, depth + 1);
+    build(order, centroids, corner, n.left + 1, mid, end, depth + 1);
     const Node &l = nodes_[static_cast<std::size_t>(n.left)], &r = nodes_[static_cast<std::size_t>(n.left + 1)];
     for (int c = 0; c < 3; ++c) n.lo[c] = std::min(l.lo[c], r.lo[c]), n.hi[c] = std::max(l.hi[c], r.hi[c]);
     nodes_[static_cast<std::size_t>(slot)] = n;

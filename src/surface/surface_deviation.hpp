@@ -75,13 +75,15 @@ private:
         std::int32_t begin = 0, end = 0;  ///< range of triangles (tree order)
         std::int32_t left = -1;           ///< children left, left + 1; -1 for a leaf
     };
-    void build(std::int32_t slot, std::int32_t begin, std::int32_t end, int depth);
+    /// Partitions `order` (kept triangles) into the subtree at `slot`;
+    /// corner(kept, k) is corner k of a kept triangle.
+    template <class Corner>
+    void build(std::vector<std::int32_t>& order, const std::vector<Vec3>& centroids, const Corner& corner, std::int32_t slot,
+               std::int32_t begin, std::int32_t end, int depth);
     void consider(std::int32_t slot, const Vec3& x, Hit& best) const;
     std::vector<std::array<Vec3, 3>> tris_;  ///< corner positions of the kept triangles, in tree order
-    std::vector<std::int32_t> ids_;          ///< input index per kept triangle
+    std::vector<std::int32_t> ids_;          ///< input index per kept triangle (tree order)
     std::vector<std::int32_t> slot_of_;      ///< input triangle -> kept index, -1 when skipped
-    std::vector<std::int32_t> order_;        ///< build only: kept triangles being partitioned
-    std::vector<Vec3> centroids_;            ///< build only
     std::vector<Node> nodes_;
 };
 

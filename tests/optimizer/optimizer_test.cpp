@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 
 #include "dmo/error.hpp"
+#include "dmo/geometry.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
 #include "support/test_meshes.hpp"
@@ -213,6 +215,55 @@ TEST(Optimizer, InitialQualitiesAreTheInputsElementQualities) {
             EXPECT_EQ(seen, element_qualities(input, metric)) << metric_name(metric);
         }
     }
+}
+
+// The surface the optimizer hands over is the input's surface (as triangles in
+// the input numbering, listed in another order), and the geometry report
+// measured on it is the one derived from the mesh.
+TEST(Optimizer, SurfaceTrianglesAreTheInputsSurface) {
+    const auto canonical = [](std::vector<std::int32_t> t) {
+        std::vector<std::array<std::int32_t, 3>> out;
+        for (std::size_t i = 0; i + 2 < t.size(); i += 3) {
+            std::array<std::int32_t, 3> f{t[i], t[i + 1], t[i + 2]};
+            std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());  // same cycle, smallest first
+            out.push_back(f);
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    const std::vector<Mesh> meshes = {test::jittered_tet_cube(3, 0.3), test::jittered_square(5, 0.3, false),
+                                      test::jittered_square(5, 0.3, true), test::jittered_icosphere(2, 0.2)};
+    for (const Mesh& input : meshes) {
+        Mesh m = input;
+        OptimizeOptions o = quick(2);
+        int calls = 0;
+        std::vector<std::int32_t> seen;
+        o.surface_triangles = [&](std::span<const std::int32_t> t) {
+            ++calls;
+            seen.assign(t.begin(), t.end());
+        };
+        optimize(m, o);
+        EXPECT_EQ(calls, 1);
+        const std::vector<std::int32_t> derived = surface_triangles(input);
+        ASSERT_FALSE(derived.empty());
+        EXPECT_EQ(canonical(seen), canonical(derived));
+        const GeometryChange given = compare_geometry(input.points, m, seen), own = compare_geometry(input.points, m);
+        EXPECT_GT(own.hausdorff, 0.0);
+        EXPECT_EQ(given.hausdorff, own.hausdorff);
+        EXPECT_NEAR(given.mean_distance, own.mean_distance, 1e-12 * own.mean_distance);  // summed in another order
+        EXPECT_EQ(given.relative_volume.has_value(), own.relative_volume.has_value());
+        if (own.relative_volume) {
+            EXPECT_NEAR(*given.relative_volume, *own.relative_volume, 1e-12);
+        }
+        EXPECT_EQ(given.max_vertex_move, own.max_vertex_move);
+        // The same triangles in the same order give the same report, bit for bit.
+        const GeometryChange same = compare_geometry(input.points, m, derived);
+        EXPECT_EQ(same.mean_distance, own.mean_distance);
+    }
+    const Mesh cube = test::jittered_tet_cube(2, 0.1);
+    EXPECT_THROW(compare_geometry(cube.points, cube, {0, 1}), InputError);
+    EXPECT_THROW(compare_geometry(cube.points, cube, {0, 1, static_cast<std::int32_t>(cube.points.size())}), InputError);
+    EXPECT_THROW(compare_geometry(cube.points, cube, {0, -1, 2}), InputError);
 }
 
 // Degenerate input: an element that names a vertex twice (its vertices are
