@@ -162,19 +162,30 @@ int run_optimize(const OptimizeArgs& a) {
     o.initial_qualities = [&](std::span<const double> q) { before = dmo::summarize(q, a.histogram); };
     std::optional<std::vector<std::int32_t>> surface;  // for the geometry report, from the optimizer's topology
     o.surface_triangles = [&](std::span<const std::int32_t> t) { surface.emplace(t.begin(), t.end()); };
+    // The output's element qualities (written with it): for tets and planar
+    // meshes the optimizer's final values are element_qualities() of the output.
+    const bool own_final = frame.type == dmo::ElementType::Tetrahedron || frame.planar;
+    std::vector<double> q_after;
+    if (own_final) o.final_qualities = [&](std::span<const double> q) { q_after.assign(q.begin(), q.end()); };
     const std::vector<dmo::Vec3> input_points = mesh.points;  // for the geometry report (not a whole copy)
     const dmo::OptimizeReport r = dmo::optimize(mesh, o);
+    if (!own_final || q_after.size() != mesh.count_of(frame.type)) q_after = dmo::element_qualities(mesh, frame, o.metric);
+    // timing.seconds: everything between reading the input and writing the output.
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (o.progress) std::fprintf(stderr, "\n");
-    const std::vector<double> q_after = dmo::element_qualities(mesh, frame, o.metric);
-    const dmo::QualityStats after = dmo::summarize(q_after, a.histogram);
-
-    const dmo::GeometryChange geometry =
-        surface ? dmo::compare_geometry(input_points, mesh, *surface) : dmo::compare_geometry(input_points, mesh);
     dmo::WriteOptions w = wopt;
     w.cell_quality = q_after;
     w.cell_quality_name = dmo::metric_name(o.metric);
+    const auto write_start = std::chrono::steady_clock::now();
     dmo::write_mesh(a.io.output, mesh, dmo::parse_format(a.io.output_format), w);
+    const auto write_end = std::chrono::steady_clock::now();
+
+    // The report's measurements, after the output is safe.
+    const dmo::QualityStats after = dmo::summarize(q_after, a.histogram);
+    const dmo::GeometryChange geometry =
+        surface ? dmo::compare_geometry(input_points, mesh, *surface) : dmo::compare_geometry(input_points, mesh);
+    const double write_seconds = std::chrono::duration<double>(write_end - write_start).count(),
+                 report_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_end).count();
 
     if (!a.quiet) {
         for (const std::string& warning : r.warnings) fmt::print(stderr, "warning: {}\n", warning);
@@ -226,7 +237,9 @@ int run_optimize(const OptimizeArgs& a) {
                        {"vertex_updates", r.vertex_updates},
                        {"updates_per_second", seconds > 0 ? static_cast<double>(r.vertex_updates) / seconds : 0.0},
                        {"sweep_seconds", sweep_seconds},
-                       {"sweep_updates_per_second", sweep_seconds > 0 ? static_cast<double>(r.vertex_updates) / sweep_seconds : 0.0}};
+                       {"sweep_updates_per_second", sweep_seconds > 0 ? static_cast<double>(r.vertex_updates) / sweep_seconds : 0.0},
+                       {"write_seconds", write_seconds},
+                       {"report_seconds", report_seconds}};
         const std::string text = j.dump(2) + "\n";
         dmo::write_text_atomically(a.report, text);
     }

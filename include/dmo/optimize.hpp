@@ -91,6 +91,13 @@ struct OptimizeOptions {
     /// element_qualities() gives for the input; `user_metric`'s when set), so
     /// that a caller summarising the input need not evaluate it again; may be empty.
     std::function<void(std::span<const double>)> initial_qualities;
+    /// Called once, at the end, with the quality of every element at the output
+    /// positions in the input's element order, as the optimizer measured it: for
+    /// tet and planar meshes what element_qualities() gives for the result, so
+    /// that a caller summarising or writing them need not evaluate the output
+    /// again; for surface meshes each triangle measured against its input normal
+    /// (element_qualities() takes the triangle's own). May be empty.
+    std::function<void(std::span<const double>)> final_qualities;
     /// Called once, during the set-up, with the surface the geometry report
     /// measures, in the input's vertex numbering (3 indices per triangle): a tet
     /// mesh's boundary facets oriented outwards, a triangle mesh's triangles, each

@@ -354,7 +354,8 @@ private:
 };
 
 // `element_order`: the input index of each element (renumbered() reorders
-// them), for the initial_qualities callback; empty when their order is the input's.
+// them), for the initial_qualities and final_qualities callbacks; empty when
+// their order is the input's.
 // `input_vertex`: the input index of each vertex, for the surface_triangles callback.
 OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std::chrono::steady_clock::time_point t0,
                                  OptimizeReport report, std::vector<std::int32_t> element_order,
@@ -415,16 +416,15 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     report.threads = threads;
 
     std::vector<double> q = qualities(c);
-    if (options.initial_qualities) {
-        if (element_order.size() == q.size()) {
-            std::vector<double> input_order(q.size());
-            for (std::size_t e = 0; e < q.size(); ++e) input_order[static_cast<std::size_t>(element_order[e])] = q[e];
-            element_order = {};
-            options.initial_qualities(input_order);
-        } else {
-            options.initial_qualities(q);
-        }
-    }
+    // Per-element values in the input's element order, for the callbacks.
+    const auto deliver = [&](const std::function<void(std::span<const double>)>& to) {
+        if (element_order.size() != q.size()) return to(q);
+        std::vector<double> input_order(q.size());
+        for (std::size_t e = 0; e < q.size(); ++e) input_order[static_cast<std::size_t>(element_order[e])] = q[e];
+        to(input_order);
+    };
+    if (options.initial_qualities) deliver(options.initial_qualities);
+    if (!options.final_qualities) element_order = {};  // not needed any more: its memory goes
     report.inverted_before = count_inverted(q);
     // Progress is judged on the elements a move can change: those with a movable vertex.
     std::vector<std::uint8_t> changeable(c.topology.element_count(), 0);
@@ -576,6 +576,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         }
     }
     report.inverted_after = count_inverted(q);
+    if (options.final_qualities) deliver(options.final_qualities);
     return report;
 }
 
@@ -588,7 +589,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     // Work in a cache-friendly vertex order; the caller's numbering is kept.
     const std::vector<std::int32_t> order = spatial_order(mesh.points);
     std::vector<std::int32_t> element_order;
-    Mesh work = renumbered(mesh, order, options.initial_qualities ? &element_order : nullptr);
+    Mesh work = renumbered(mesh, order, options.initial_qualities || options.final_qualities ? &element_order : nullptr);
     OptimizeReport start;
     start.setup_phases.emplace_back("validate_renumber", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     OptimizeReport report = optimize_in_order(work, options, t0, std::move(start), std::move(element_order), order);

@@ -51,6 +51,8 @@ for key in ("before", "after", "iterations", "options", "timing", "geometry"):
 for key in ("min", "mean", "percentiles", "inverted", "histogram"):
     assert key in r["before"] and key in r["after"], key
 assert r["timing"]["seconds"] > 0 and r["timing"]["vertex_updates"] > 0
+assert r["timing"]["optimizer_seconds"] <= r["timing"]["seconds"]
+assert r["timing"]["write_seconds"] > 0 and r["timing"]["report_seconds"] > 0
 assert r["after"]["min"] >= r["before"]["min"]
 assert r["options"]["grid"] == 8 and r["options"]["depth"] == 3
 # The set-up by phase: named, in order, together within the set-up time.
@@ -89,20 +91,25 @@ fi
 check quality-json 0 "$DMO" quality "$DATA/cube_tet.msh" --json --worst 3
 
 # The report's "before" (taken from the optimizer's own evaluation of the
-# input) is what `dmo quality` says of the input: tets, surface triangles, quads.
-for mesh in cube_tet.msh hemisphere.off lquad_jittered.off; do
-    ext="${mesh##*.}"
-    check "before-$mesh" 0 "$DMO" optimize "$DATA/$mesh" -o "$T/b.$ext" --iterations 2 -q --report "$T/b.json"
+# input) is what `dmo quality` says of the input, and its "after" (for tets and
+# planar meshes the optimizer's final values) what it says of the output
+# (written as .vtk: full precision): tets, surface and planar triangles, quads.
+for mesh in cube_tet.msh hemisphere.off annulus_jittered.off lquad_jittered.off; do
+    check "before-$mesh" 0 "$DMO" optimize "$DATA/$mesh" -o "$T/b.vtk" --iterations 2 -q --report "$T/b.json"
     "$DMO" quality "$DATA/$mesh" --json >"$T/q.json" 2>/dev/null
+    "$DMO" quality "$T/b.vtk" --json >"$T/qa.json" 2>/dev/null
     if command -v python3 >/dev/null; then
-        python3 - "$T/b.json" "$T/q.json" "$mesh" <<'PY' || fails=$((fails + 1))
+        python3 - "$T/b.json" "$T/q.json" "$T/qa.json" "$mesh" <<'PY' || fails=$((fails + 1))
 import json, sys
-before, quality = json.load(open(sys.argv[1]))["before"], json.load(open(sys.argv[2]))
-shared = [k for k in before if k in quality]
-assert {"min", "mean", "percentiles", "histogram", "inverted"} <= set(shared), shared
-for k in shared:
-    assert before[k] == quality[k], (sys.argv[3], k, before[k], quality[k])
-print("ok   before-equals-quality", sys.argv[3])
+report = json.load(open(sys.argv[1]))
+for side, path in (("before", sys.argv[2]), ("after", sys.argv[3])):
+    ours, quality = report[side], json.load(open(path))
+    shared = [k for k in ours if k in quality]
+    assert {"min", "mean", "percentiles", "histogram", "inverted"} <= set(shared), shared
+    for k in shared:
+        assert ours[k] == quality[k], (sys.argv[4], side, k, ours[k], quality[k])
+assert report["after"] != report["before"], sys.argv[4]
+print("ok   before-and-after-equal-quality", sys.argv[4])
 PY
     fi
 done

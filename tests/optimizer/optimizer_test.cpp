@@ -217,6 +217,42 @@ TEST(Optimizer, InitialQualitiesAreTheInputsElementQualities) {
     }
 }
 
+// The final values handed over are the output's element qualities (tets and
+// planar meshes, bit for bit); a surface triangle measured against its input
+// normal is at most its quality against its own.
+TEST(Optimizer, FinalQualitiesAreTheOutputsElementQualities) {
+    Mesh mirrored = test::jittered_tet_cube(3, 0.3);
+    for (std::size_t e = 0; e < mirrored.blocks[0].size(); ++e)
+        std::swap(mirrored.blocks[0].nodes[4 * e + 1], mirrored.blocks[0].nodes[4 * e + 2]);
+    const std::vector<Mesh> meshes = {test::jittered_tet_cube(3, 0.3), mirrored, test::jittered_square(5, 0.3, false),
+                                      test::jittered_square(5, 0.3, true), test::jittered_icosphere(2, 0.2)};
+    for (Metric metric : {Metric::MeanRatio, Metric::ScaledJacobian, Metric::MinAngle}) {
+        int moved = 0;
+        for (const Mesh& input : meshes) {
+            Mesh m = input;
+            OptimizeOptions o = quick(2);
+            o.metric = metric;
+            int calls = 0;
+            std::vector<double> seen;
+            o.final_qualities = [&](std::span<const double> q) {
+                ++calls;
+                seen.assign(q.begin(), q.end());
+            };
+            optimize(m, o);
+            EXPECT_EQ(calls, 1);
+            const std::vector<double> own = element_qualities(m, metric);
+            ASSERT_EQ(seen.size(), own.size());
+            moved += own != element_qualities(input, metric);
+            if (!detect_frame(m).planar && detect_frame(m).type == ElementType::Triangle) {
+                for (std::size_t e = 0; e < own.size(); ++e) EXPECT_LE(seen[e], own[e] + 1e-12) << e;
+            } else {
+                EXPECT_EQ(seen, own) << metric_name(metric);
+            }
+        }
+        EXPECT_GE(moved, 4) << metric_name(metric);  // the values compared are not the input's
+    }
+}
+
 // The surface the optimizer hands over is the input's surface (as triangles in
 // the input numbering, listed in another order), and the geometry report
 // measured on it is the one derived from the mesh.
