@@ -461,6 +461,18 @@ private:
 
     // The block that takes the next element: the last one when it has the same
     // type and entity (consecutive elements are grouped), else a new one.
+    // Room for `count` more elements of k nodes (the counts were checked
+    // against the file size): no growth by doubling over a large block.
+    static void reserve_for(ElementBlock& block, std::size_t count, int k) {
+        const auto more = [](auto& v, std::size_t extra) {
+            const std::size_t need = v.size() + extra;
+            if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
+        };
+        more(block.nodes, count * static_cast<std::size_t>(k));
+        more(block.entity, count);
+        more(block.ids, count);
+    }
+
     ElementBlock& block_for(ElementType type, int entity_dim, int entity_tag) {
         if (!mesh_.blocks.empty()) {
             ElementBlock& last = mesh_.blocks.back();
@@ -578,9 +590,12 @@ private:
             const ElementType type = element_type_ascii(sc_.read_int("element type"));
             const std::int64_t count = sc_.read_int_in("number of elements in the block", 0, n - total);
             const int k = nodes_per_element(type);
+            if (count == 0) continue;
+            // One block for the whole run (a new one, or the last when it continues it).
+            ElementBlock& block = block_for(type, dim, tag);
+            reserve_for(block, static_cast<std::size_t>(count), k);
             for (std::int64_t i = 0; i < count; ++i) {
                 const std::int64_t id = read_tag_ascii("element tag");
-                ElementBlock& block = block_for(type, dim, tag);
                 for (int j = 0; j < k; ++j) block.nodes.push_back(node_index(read_tag_ascii("node tag"), id, fail));
                 block.entity.push_back(tag);
                 block.ids.push_back(id);
@@ -614,9 +629,11 @@ private:
             const std::uint64_t count = cur.read_size(w, "number of elements in the block", n - total);
             const int k = nodes_per_element(type);
             cur.need(count, ws * (1 + static_cast<std::size_t>(k)), "elements in the block");
+            if (count == 0) continue;
+            ElementBlock& block = block_for(type, dim, tag);  // one block for the whole run
+            reserve_for(block, static_cast<std::size_t>(count), k);
             for (std::uint64_t i = 0; i < count; ++i) {
                 const auto id = static_cast<std::int64_t>(cur.read_size(w, "element tag", kMaxTag));
-                ElementBlock& block = block_for(type, dim, tag);
                 for (int j = 0; j < k; ++j) {
                     const auto node = static_cast<std::int64_t>(cur.read_size(w, "node tag", kMaxTag));
                     block.nodes.push_back(node_index(node, id, fail));

@@ -1,6 +1,7 @@
 // Format dispatch, content sniffing for shared extensions, and atomic output.
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,21 @@ std::string slurp(const std::string& path) {
     if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open for reading");
+    // A regular file is read into a buffer of its size in one go (a stream
+    // copy grows by doubling and copies once more at the end); anything else
+    // (a pipe) through the stream.
+    const auto size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : std::uintmax_t{0};
+    if (!ec && size > 0) {
+        std::string data(static_cast<std::size_t>(size), '\0');
+        in.read(data.data(), static_cast<std::streamsize>(data.size()));
+        data.resize(static_cast<std::size_t>(in.gcount()));
+        if (in.bad()) throw InputError(path + ": read error");
+        if (in.peek() == std::char_traits<char>::eof()) return data;  // the whole file (it did not grow meanwhile)
+        in.clear();
+        std::ostringstream rest;
+        rest << in.rdbuf();
+        return data + rest.str();
+    }
     std::ostringstream buffer;
     buffer << in.rdbuf();
     if (in.bad()) throw InputError(path + ": read error");
