@@ -17,6 +17,7 @@
 #include "io/formats.hpp"
 #include "io/gmsh_common.hpp"
 #include "io/text_scanner.hpp"
+#include "io/text_sink.hpp"
 
 namespace dmo::io {
 namespace {
@@ -27,39 +28,7 @@ using gmsh::NodeRun;
 
 constexpr std::int64_t kMaxInt = std::numeric_limits<std::int32_t>::max();
 
-// Buffered output of text and raw (native byte order) binary values.
-class Sink {
-public:
-    explicit Sink(std::ostream& out) : out_(out) {}
-    ~Sink() { flush(); }
-    Sink(const Sink&) = delete;
-    Sink& operator=(const Sink&) = delete;
-
-    Sink& operator<<(std::string_view text) {
-        buffer_.append(text);
-        maybe_flush();
-        return *this;
-    }
-    Sink& operator<<(std::int64_t value) { return *this << std::string_view(std::to_string(value)); }
-    Sink& num(double value) { return *this << std::string_view(format_double(value)); }
-
-    template <class T>
-    void raw(T value) {
-        buffer_.append(reinterpret_cast<const char*>(&value), sizeof(T));
-        maybe_flush();
-    }
-    void flush() {
-        out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-        buffer_.clear();
-    }
-
-private:
-    void maybe_flush() {
-        if (buffer_.size() > (1u << 20)) flush();
-    }
-    std::ostream& out_;
-    std::string buffer_;
-};
+using Sink = TextSink;
 
 // A run of consecutive elements of one block with the same output entity.
 struct ElementRun {

@@ -10,6 +10,7 @@
 
 #include "dmo/error.hpp"
 #include "io/formats.hpp"
+#include "io/text_sink.hpp"
 #include "io/text_scanner.hpp"
 
 namespace dmo::io {
@@ -200,7 +201,7 @@ private:
     }
 };
 
-void write_section_header(std::ostream& out, const char* name, std::size_t n) {
+void write_section_header(TextSink& out, const char* name, std::size_t n) {
     out << "\n" << name << "\n" << n << "\n";
 }
 
@@ -212,14 +213,14 @@ void write_medit(std::ostream& out, const Mesh& mesh, const WriteOptions& /*opti
     // Dimension 2 only when the mesh is planar, so no z coordinate is lost.
     const bool planar = mesh.dimension == 2 &&
                         std::all_of(mesh.points.begin(), mesh.points.end(), [](const Vec3& p) { return p[2] == 0.0; });
-    std::ostringstream buf;  // built in memory: one large write is much faster than many small ones
+    TextSink buf(out);  // buffered: one large write is much faster than many small ones
     buf << "MeshVersionFormatted 2\n\nDimension " << (planar ? 2 : 3) << "\n";
     write_section_header(buf, "Vertices", mesh.points.size());
     const bool point_refs = mesh.point_ref.size() == mesh.points.size();
     for (std::size_t i = 0; i < mesh.points.size(); ++i) {
         const Vec3& p = mesh.points[i];
-        buf << format_double(p[0]) << ' ' << format_double(p[1]);
-        if (!planar) buf << ' ' << format_double(p[2]);
+        buf << real(p[0]) << ' ' << real(p[1]);
+        if (!planar) buf << ' ' << real(p[2]);
         buf << ' ' << (point_refs ? mesh.point_ref[i] : 0) << '\n';
     }
 
@@ -271,7 +272,6 @@ void write_medit(std::ostream& out, const Mesh& mesh, const WriteOptions& /*opti
         for (std::int64_t e : required) buf << e << '\n';
     }
     buf << "\nEnd\n";
-    out << buf.view();
 }
 
 }  // namespace dmo::io

@@ -12,6 +12,7 @@
 
 #include "dmo/error.hpp"
 #include "io/formats.hpp"
+#include "io/text_sink.hpp"
 #include "io/surface_blocks.hpp"
 #include "io/text_scanner.hpp"
 
@@ -130,12 +131,13 @@ Mesh read_obj(const std::string& data, const std::string& path) {
 // Writes all vertices, then the blocks in order: faces as `f`, lines as `l`,
 // points as `p` (1-based indices). Consecutive line elements are not merged
 // into polylines, so reading back gives the same elements.
-void write_obj(std::ostream& out, const Mesh& mesh, const WriteOptions& /*options*/) {
+void write_obj(std::ostream& stream, const Mesh& mesh, const WriteOptions& /*options*/) {
     surface::require_surface_mesh(mesh, "OBJ");
     surface::require_int32_vertices(mesh, "OBJ");
+    TextSink out(stream);
     out << "# written by dmo\n";
     for (const Vec3& p : mesh.points)
-        out << "v " << format_double(p[0]) << ' ' << format_double(p[1]) << ' ' << format_double(p[2]) << '\n';
+        out << "v " << real(p[0]) << ' ' << real(p[1]) << ' ' << real(p[2]) << '\n';
     for (const ElementBlock& block : mesh.blocks) {
         const char* keyword = nullptr;
         switch (block.type) {

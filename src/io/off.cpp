@@ -11,6 +11,7 @@
 
 #include "dmo/error.hpp"
 #include "io/formats.hpp"
+#include "io/text_sink.hpp"
 #include "io/surface_blocks.hpp"
 #include "io/text_scanner.hpp"
 
@@ -125,13 +126,14 @@ Mesh read_off(const std::string& data, const std::string& path) {
 // Writes OFF: all vertices (so indices are kept) and the triangle and quad
 // blocks in order. Line and point elements have no OFF representation and
 // are left out.
-void write_off(std::ostream& out, const Mesh& mesh, const WriteOptions& /*options*/) {
+void write_off(std::ostream& stream, const Mesh& mesh, const WriteOptions& /*options*/) {
     surface::require_surface_mesh(mesh, "OFF");
     surface::require_faces(mesh, "OFF");
     surface::require_int32_vertices(mesh, "OFF");
+    TextSink out(stream);
     out << "OFF\n" << mesh.points.size() << ' ' << surface::face_count(mesh) << " 0\n";
     for (const Vec3& p : mesh.points)
-        out << format_double(p[0]) << ' ' << format_double(p[1]) << ' ' << format_double(p[2]) << '\n';
+        out << real(p[0]) << ' ' << real(p[1]) << ' ' << real(p[2]) << '\n';
     for (const ElementBlock& block : mesh.blocks) {
         if (block.type != ElementType::Triangle && block.type != ElementType::Quad) continue;
         const int k = nodes_per_element(block.type);

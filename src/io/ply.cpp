@@ -15,6 +15,7 @@
 
 #include "dmo/error.hpp"
 #include "io/formats.hpp"
+#include "io/text_sink.hpp"
 #include "io/surface_binary.hpp"
 #include "io/surface_blocks.hpp"
 #include "io/text_scanner.hpp"
@@ -326,10 +327,11 @@ Mesh read_ply(const std::string& data, const std::string& path) {
 
 // Writes x, y, z as double (exact) and faces as a uchar/int list; line and
 // point elements have no PLY representation here and are left out.
-void write_ply(std::ostream& out, const Mesh& mesh, const WriteOptions& options) {
+void write_ply(std::ostream& stream, const Mesh& mesh, const WriteOptions& options) {
     surface::require_surface_mesh(mesh, "PLY");
     surface::require_faces(mesh, "PLY");
     surface::require_int32_vertices(mesh, "PLY");
+    TextSink out(stream);
     out << "ply\nformat " << (options.binary ? "binary_little_endian" : "ascii") << " 1.0\n"
         << "comment written by dmo\n"
         << "element vertex " << mesh.points.size() << "\n"
@@ -338,9 +340,9 @@ void write_ply(std::ostream& out, const Mesh& mesh, const WriteOptions& options)
         << "property list uchar int vertex_indices\nend_header\n";
     for (const Vec3& p : mesh.points) {
         if (options.binary) {
-            for (double c : p) surface::put_binary(out, c, false);
+            for (double c : p) out.raw(c, false);
         } else {
-            out << format_double(p[0]) << ' ' << format_double(p[1]) << ' ' << format_double(p[2]) << '\n';
+            out << real(p[0]) << ' ' << real(p[1]) << ' ' << real(p[2]) << '\n';
         }
     }
     for (const ElementBlock& block : mesh.blocks) {
@@ -348,8 +350,8 @@ void write_ply(std::ostream& out, const Mesh& mesh, const WriteOptions& options)
         const auto k = static_cast<std::size_t>(nodes_per_element(block.type));
         for (std::size_t e = 0; e < block.size(); ++e) {
             if (options.binary) {
-                surface::put_binary(out, static_cast<std::uint8_t>(k), false);
-                for (std::size_t j = 0; j < k; ++j) surface::put_binary(out, block.nodes[e * k + j], false);
+                out.raw(static_cast<std::uint8_t>(k), false);
+                for (std::size_t j = 0; j < k; ++j) out.raw(block.nodes[e * k + j], false);
             } else {
                 out << k;
                 for (std::size_t j = 0; j < k; ++j) out << ' ' << block.nodes[e * k + j];

@@ -20,6 +20,7 @@
 #include "io/surface_binary.hpp"
 #include "io/surface_blocks.hpp"
 #include "io/text_scanner.hpp"
+#include "io/text_sink.hpp"
 #include "io/vtk_cells.hpp"
 
 namespace dmo::io {
@@ -419,16 +420,17 @@ private:
 };
 
 // Writes one value per line in ASCII, or big-endian binary.
+// Values as text or as big-endian binary (legacy VTK's byte order).
 class VtkWriter {
 public:
-    VtkWriter(std::ostream& out, bool binary) : out_(out), binary_(binary) {}
+    VtkWriter(TextSink& out, bool binary) : out_(out), binary_(binary) {}
 
     void real(double v) {
-        if (binary_) surface::put_binary(out_, v, true);
-        else out_ << format_double(v);
+        if (binary_) out_.raw(v, true);
+        else out_.num(v);
     }
     void integer(std::int32_t v) {
-        if (binary_) surface::put_binary(out_, v, true);
+        if (binary_) out_.raw(v, true);
         else out_ << v;
     }
     void separator(bool end_of_record) {
@@ -439,7 +441,7 @@ public:
     }
 
 private:
-    std::ostream& out_;
+    TextSink& out_;
     bool binary_;
 };
 
@@ -457,7 +459,7 @@ Mesh read_vtk(const std::string& data, const std::string& path) { return VtkRead
 // Writes version 4.2 UNSTRUCTURED_GRID with every block as cells, in block
 // order, and CELL_DATA "ref" (int, 0 for blocks without refs) and the cell
 // quality (see vtk::CellDataOut) when present.
-void write_vtk(std::ostream& out, const Mesh& mesh, const WriteOptions& options) {
+void write_vtk(std::ostream& stream, const Mesh& mesh, const WriteOptions& options) {
     const vtk::CellDataOut data = vtk::writer_cell_data(mesh, options);
     const std::size_t cells = vtk::cell_count(mesh);
     std::size_t list_size = cells;
@@ -465,6 +467,7 @@ void write_vtk(std::ostream& out, const Mesh& mesh, const WriteOptions& options)
     if (list_size > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
         mesh.points.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
         throw OutputError("the mesh is too large for legacy VTK (32-bit cell lists); use .vtu");
+    TextSink out(stream);
     VtkWriter w(out, options.binary);
     out << "# vtk DataFile Version 4.2\nwritten by dmo\n" << (options.binary ? "BINARY" : "ASCII")
         << "\nDATASET UNSTRUCTURED_GRID\nPOINTS " << mesh.points.size() << " double\n";
