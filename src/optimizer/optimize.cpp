@@ -273,6 +273,13 @@ std::vector<double> qualities(const Context& c) {
     return q;
 }
 
+// Recomputes every element, in place.
+void update_all_qualities(const Context& c, std::vector<double>& q) {
+#pragma omp parallel for schedule(static) num_threads(q.size() < 4096 ? 1 : resolve_threads(c.options.threads))
+    for (std::int64_t e = 0; e < static_cast<std::int64_t>(q.size()); ++e)
+        q[static_cast<std::size_t>(e)] = element_q(c, static_cast<std::size_t>(e));
+}
+
 // Recomputes the listed elements.
 void update_qualities(const Context& c, std::vector<double>& q, const std::vector<std::int32_t>& elements) {
     const auto count = static_cast<std::int64_t>(elements.size());
@@ -456,6 +463,8 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     std::vector<std::size_t> touched;
     const auto nodes = static_cast<std::size_t>(c.topology.nodes);
     std::vector<std::vector<std::int32_t>> candidates(colors.size());
+    const double incidences_per_vertex =
+        static_cast<double>(c.topology.vertex_elements.items.size()) / static_cast<double>(std::max<std::size_t>(1, mesh.points.size()));
     clock.lap("qualities");
     report.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int sweep = 1; sweep <= options.max_iterations; ++sweep) {
@@ -522,15 +531,23 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         rec.moved = moved;
         rec.max_relative_move = max_move;
         // Only the elements of vertices that moved change (lists, so that a
-        // focused sweep costs what it touches, not the mesh size).
+        // focused sweep costs what it touches, not the mesh size); when most
+        // of the mesh moved (a first sweep), every element is evaluated again:
+        // listing them would cost more than the evaluations it saves.
         dirty_list.clear();
-        for (std::size_t v = 0; v < moved_flag.size(); ++v) {
-            if (!moved_flag[v]) continue;
-            moved_flag[v] = 0;
-            for (std::int32_t e : c.topology.vertex_elements.row(v))
-                if (!dirty[static_cast<std::size_t>(e)]) dirty[static_cast<std::size_t>(e)] = 1, dirty_list.push_back(e);
+        const bool all_changed = static_cast<double>(moved) * incidences_per_vertex >= 0.25 * static_cast<double>(q.size());
+        if (all_changed) {
+            std::fill(moved_flag.begin(), moved_flag.end(), std::uint8_t{0});
+            update_all_qualities(c, q);
+        } else {
+            for (std::size_t v = 0; v < moved_flag.size(); ++v) {
+                if (!moved_flag[v]) continue;
+                moved_flag[v] = 0;
+                for (std::int32_t e : c.topology.vertex_elements.row(v))
+                    if (!dirty[static_cast<std::size_t>(e)]) dirty[static_cast<std::size_t>(e)] = 1, dirty_list.push_back(e);
+            }
+            update_qualities(c, q, dirty_list);
         }
-        update_qualities(c, q, dirty_list);
         const SweepQuality now = sweep_quality(q, changeable);
         rec.min_quality = now.min;
         rec.mean_quality = now.mean;
@@ -541,8 +558,10 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
                 for (std::int32_t e : c.topology.vertex_elements.row(v)) vq = std::min(vq, q[static_cast<std::size_t>(e)]);
                 vertex_q[v] = vq;
             };
-            if (sweep == 1) {
-                for (std::size_t v = 0; v < vertex_q.size(); ++v) refresh(v);
+            if (sweep == 1 || all_changed) {
+                // Only movable vertices are ever asked (the colours hold no others).
+                for (std::size_t v = 0; v < vertex_q.size(); ++v)
+                    if (movable[v]) refresh(v);
             } else {
                 // The vertices of the changed elements, each once.
                 touched.clear();
