@@ -22,14 +22,33 @@ std::vector<std::int32_t> reference_seams(const Mesh& mesh) {
         std::uint64_t edge;  ///< (smaller vertex << 32) | larger
         std::int64_t ref;
     };
-    std::vector<EdgeRef> all;
-    bool mixed = false;
+    const auto reference = [](const ElementBlock& block, std::size_t e) {
+        return (block.ref.empty() ? 0 : static_cast<std::int64_t>(block.ref[e]) << 32) + (block.entity.empty() ? 0 : block.entity[e]);
+    };
+    const auto tagged = [](const ElementBlock& block) {
+        return block.type == ElementType::Triangle && !(block.ref.empty() && block.entity.empty());
+    };
+    // First only whether two references occur (no list for the common case).
+    bool mixed = false, any = false;
+    std::int64_t first = 0;
+    std::size_t edges = 0;
     for (const ElementBlock& block : mesh.blocks) {
-        if (block.type != ElementType::Triangle || (block.ref.empty() && block.entity.empty())) continue;
+        if (!tagged(block)) continue;
+        edges += 3 * block.size();
+        for (std::size_t e = 0; e < block.size() && !mixed; ++e) {
+            const std::int64_t ref = reference(block, e);
+            if (!any) first = ref, any = true;
+            mixed = ref != first;
+        }
+    }
+    std::vector<std::int32_t> out;
+    if (!mixed) return out;
+    std::vector<EdgeRef> all;
+    all.reserve(edges);
+    for (const ElementBlock& block : mesh.blocks) {
+        if (!tagged(block)) continue;
         for (std::size_t e = 0; e < block.size(); ++e) {
-            const std::int64_t ref = (block.ref.empty() ? 0 : static_cast<std::int64_t>(block.ref[e]) << 32) +
-                                     (block.entity.empty() ? 0 : block.entity[e]);
-            mixed = mixed || (!all.empty() && ref != all.front().ref);
+            const std::int64_t ref = reference(block, e);
             for (int j = 0; j < 3; ++j) {
                 std::int32_t a = block.nodes[3 * e + j], b = block.nodes[3 * e + (j + 1) % 3];
                 if (a > b) std::swap(a, b);
@@ -37,8 +56,6 @@ std::vector<std::int32_t> reference_seams(const Mesh& mesh) {
             }
         }
     }
-    std::vector<std::int32_t> out;
-    if (!mixed) return out;
     std::sort(all.begin(), all.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.edge < y.edge || (x.edge == y.edge && x.ref < y.ref); });
     for (std::size_t i = 0; i < all.size();) {
         std::size_t j = i + 1;
