@@ -90,17 +90,28 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
         std::vector<std::int32_t> seen, slot;
     };
     std::vector<Marks> marks(found.size());
-    // A vertex keeps at most nodes - 1 neighbours per element, and writes all
-    // corners of its elements before keeping the new ones.
+    // A vertex writes all corners of its elements before keeping the new ones.
     std::size_t widest = 0;
     for (std::size_t v = 0; v < vertex_count; ++v) widest = std::max(widest, t.vertex_elements.row(v).size());
     const auto nodes = static_cast<std::size_t>(t.nodes);
+    // The lists hold every edge twice. Euler's formula puts the edges of a
+    // mesh of a ball, disc or closed surface near vertices + elements (tets,
+    // triangles; fewer for quads), so the room asked for is that with an
+    // eighth to spare: a bound by nodes - 1 per incidence would be five times
+    // too large, and its untouched tail still spreads the set-up's memory over
+    // more (2 MiB) pages. Other meshes grow the list.
+    const std::size_t all_incidences = t.vertex_elements.items.size();
+    const std::size_t expected = 2 * (vertex_count + t.element_count()) + 2 * (vertex_count + t.element_count()) / 8;
     for (int c = 0; c < chunk_count; ++c) {
         // The chunks of for_vertex_chunks below; chunk 0 holds room for all.
         const std::size_t begin = chunk_begin(vertex_count, c, chunk_count),
                           end = c == 0 ? vertex_count : chunk_begin(vertex_count, c + 1, chunk_count);
         const auto incidences = static_cast<std::size_t>(t.vertex_elements.offsets[end] - t.vertex_elements.offsets[begin]);
-        found[static_cast<std::size_t>(c)].neighbors.reserve((nodes - 1) * incidences + nodes * widest);
+        const std::size_t share = all_incidences ? static_cast<std::size_t>(static_cast<double>(expected) *
+                                                                             static_cast<double>(incidences) /
+                                                                             static_cast<double>(all_incidences))
+                                                 : 0;
+        found[static_cast<std::size_t>(c)].neighbors.reserve(std::min((nodes - 1) * incidences, share) + nodes * widest);
         marks[static_cast<std::size_t>(c)].seen.assign(vertex_count, -1);
         marks[static_cast<std::size_t>(c)].slot.assign(vertex_count, 0);
     }
