@@ -166,7 +166,7 @@ int run_optimize(const OptimizeArgs& a) {
     // meshes the optimizer's final values are element_qualities() of the output.
     const bool own_final = frame.type == dmo::ElementType::Tetrahedron || frame.planar;
     std::vector<double> q_after;
-    if (own_final) o.final_qualities = [&](std::span<const double> q) { q_after.assign(q.begin(), q.end()); };
+    if (own_final) o.final_qualities = [&](std::vector<double> q) { q_after = std::move(q); };
     const std::vector<dmo::Vec3> input_points = mesh.points;  // for the geometry report (not a whole copy)
     const dmo::OptimizeReport r = dmo::optimize(mesh, o);
     if (!own_final || q_after.size() != mesh.count_of(frame.type)) q_after = dmo::element_qualities(mesh, frame, o.metric);

@@ -96,8 +96,9 @@ struct OptimizeOptions {
     /// tet and planar meshes what element_qualities() gives for the result, so
     /// that a caller summarising or writing them need not evaluate the output
     /// again; for surface meshes each triangle measured against its input normal
-    /// (element_qualities() takes the triangle's own). May be empty.
-    std::function<void(std::span<const double>)> final_qualities;
+    /// (element_qualities() takes the triangle's own). By value: a caller may
+    /// keep the vector without a copy. May be empty.
+    std::function<void(std::vector<double>)> final_qualities;
     /// Called once, during the set-up, with the surface the geometry report
     /// measures, in the input's vertex numbering (3 indices per triangle): a tet
     /// mesh's boundary facets oriented outwards, a triangle mesh's triangles, each

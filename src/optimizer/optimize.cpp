@@ -424,13 +424,19 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
 
     std::vector<double> q = qualities(c);
     // Per-element values in the input's element order, for the callbacks.
-    const auto deliver = [&](const std::function<void(std::span<const double>)>& to) {
-        if (element_order.size() != q.size()) return to(q);
+    const auto in_input_order = [&]() {
+        // Scattered writes: on big meshes a cache miss each, so both threads.
         std::vector<double> input_order(q.size());
-        for (std::size_t e = 0; e < q.size(); ++e) input_order[static_cast<std::size_t>(element_order[e])] = q[e];
-        to(input_order);
+        const auto count = static_cast<std::int64_t>(q.size());
+#pragma omp parallel for schedule(static) num_threads(count < 65536 ? 1 : threads)
+        for (std::int64_t e = 0; e < count; ++e)
+            input_order[static_cast<std::size_t>(element_order[static_cast<std::size_t>(e)])] = q[static_cast<std::size_t>(e)];
+        return input_order;
     };
-    if (options.initial_qualities) deliver(options.initial_qualities);
+    if (options.initial_qualities) {
+        if (element_order.size() == q.size()) options.initial_qualities(in_input_order());
+        else options.initial_qualities(q);
+    }
     if (!options.final_qualities) element_order = {};  // not needed any more: its memory goes
     report.inverted_before = count_inverted(q);
     // Progress is judged on the elements a move can change: those with a movable vertex.
@@ -595,7 +601,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         }
     }
     report.inverted_after = count_inverted(q);
-    if (options.final_qualities) deliver(options.final_qualities);
+    if (options.final_qualities) options.final_qualities(element_order.size() == q.size() ? in_input_order() : std::move(q));
     return report;
 }
 

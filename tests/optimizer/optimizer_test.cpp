@@ -234,9 +234,9 @@ TEST(Optimizer, FinalQualitiesAreTheOutputsElementQualities) {
             o.metric = metric;
             int calls = 0;
             std::vector<double> seen;
-            o.final_qualities = [&](std::span<const double> q) {
+            o.final_qualities = [&](std::vector<double> q) {
                 ++calls;
-                seen.assign(q.begin(), q.end());
+                seen = std::move(q);
             };
             optimize(m, o);
             EXPECT_EQ(calls, 1);
