@@ -39,6 +39,15 @@ void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, 
     if (cells.offsets.size() != n + 1) fail_file(path, "cell offsets do not match the cell count");
     if ((!cells.ref.empty() && cells.ref.size() != n) || (!cells.entity.empty() && cells.entity.size() != n))
         fail_file(path, "cell data size does not match the cell count");
+    // Elements still to come per kind (the fixed-size cell types), so that a
+    // block is given room for them when it starts: no growth by doubling
+    // over large blocks.
+    std::array<std::size_t, 5> remaining{};
+    for (std::size_t c = 0; c < n; ++c) {
+        const std::int64_t t = cells.types[c];
+        const int kind = t == 1 ? 0 : t == 3 ? 1 : t == 5 ? 2 : t == 9 ? 3 : t == 10 ? 4 : -1;
+        if (kind >= 0) ++remaining[static_cast<std::size_t>(kind)];
+    }
     std::vector<std::int32_t> nodes;
     for (std::size_t c = 0; c < n; ++c) {
         const std::int64_t begin = cells.offsets[c];
@@ -57,7 +66,16 @@ void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, 
         const std::optional<std::int32_t> ref = cells.ref.empty() ? std::nullopt : std::optional(cells.ref[c]);
         const std::optional<std::int32_t> entity = cells.entity.empty() ? std::nullopt : std::optional(cells.entity[c]);
         auto add = [&](ElementType type, std::size_t first, std::size_t count) {
+            const std::size_t blocks = mesh.blocks.size();
             surface::append_element(mesh, type, std::span<const std::int32_t>(nodes.data() + first, count), ref, entity);
+            std::size_t& left = remaining[static_cast<std::size_t>(type)];
+            if (mesh.blocks.size() != blocks && left > 1) {  // a new block: room for the rest of its kind
+                ElementBlock& block = mesh.blocks.back();
+                block.nodes.reserve(left * count);
+                if (ref) block.ref.reserve(left);
+                if (entity) block.entity.reserve(left);
+            }
+            if (left > 0) --left;
         };
         const std::int64_t type = cells.types[c];
         switch (type) {
