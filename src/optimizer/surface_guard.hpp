@@ -237,6 +237,10 @@ private:
         std::vector<std::int32_t> mark(triangles_.size() / 3, -1), ring;
         two_ring_.offsets.assign(n + 1, 0);
         two_ring_.items.clear();
+        // About four times a vertex's own faces on a regular surface (6 of its
+        // own, 24 in its two-ring): room for that and a little more, so that
+        // the list does not grow by doubling (it still may, on odd meshes).
+        two_ring_.items.reserve(5 * faces_.items.size() + 64);
         for (std::size_t v = 0; v < n; ++v) {
             const auto vi = static_cast<std::int32_t>(v);
             // The faces of v, then those of each neighbour (each neighbour once).
