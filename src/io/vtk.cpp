@@ -249,6 +249,7 @@ private:
         } else {
             const std::vector<std::int64_t> list = read_ints(static_cast<std::uint64_t>(size), NumType::Int32, "cell list value");
             cells.offsets.assign(1, 0);
+            cells.offsets.reserve(static_cast<std::size_t>(n) + 1);
             cells.connectivity.clear();
             cells.connectivity.reserve(list.size());
             std::size_t at = 0;
@@ -374,6 +375,14 @@ private:
             // Cell data of POLYDATA is ordered vertices, lines, polygons, whatever the section order.
             const std::array<std::int64_t, 3> single = {1, 3, 7};
             const std::array<std::int64_t, 3> multi = {2, 4, 7};
+            std::size_t cell_count = 0, node_count = 0;
+            for (const vtk::CellArrays& part : poly_) {
+                cell_count += part.offsets.empty() ? 0 : part.offsets.size() - 1;
+                node_count += part.connectivity.size();
+            }
+            all.types.reserve(cell_count);
+            all.offsets.reserve(cell_count + 1);
+            all.connectivity.reserve(node_count);
             for (std::size_t s = 0; s < 3; ++s) {
                 const vtk::CellArrays& part = poly_[s];
                 for (std::size_t c = 0; c + 1 < part.offsets.size(); ++c) {
