@@ -94,14 +94,17 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     std::size_t widest = 0;
     for (std::size_t v = 0; v < vertex_count; ++v) widest = std::max(widest, t.vertex_elements.row(v).size());
     const auto nodes = static_cast<std::size_t>(t.nodes);
-    // The lists hold every edge twice. Euler's formula puts the edges of a
-    // mesh of a ball, disc or closed surface near vertices + elements (tets,
-    // triangles; fewer for quads), so the room asked for is that with an
-    // eighth to spare: a bound by nodes - 1 per incidence would be five times
-    // too large, and its untouched tail still spreads the set-up's memory over
-    // more (2 MiB) pages. Other meshes grow the list.
+    // The lists hold every edge twice (quads: their diagonals too). Euler's
+    // formula puts the edges of a mesh of a ball, disc or closed surface near
+    // vertices + elements; measured on the shared meshes, the lists hold
+    // 2.0-2.4 (tets), 2.0 (triangles) and 3.9 (quads) times vertices +
+    // elements. The room asked for is that with some to spare: a bound by
+    // nodes - 1 per incidence would be five times too large, and its untouched
+    // tail still spreads the set-up's memory over more (2 MiB) pages. Other
+    // meshes grow the list.
     const std::size_t all_incidences = t.vertex_elements.items.size();
-    const std::size_t expected = 2 * (vertex_count + t.element_count()) + 2 * (vertex_count + t.element_count()) / 8;
+    const double per_item = type == ElementType::Tetrahedron ? 2.75 : type == ElementType::Quad ? 4.5 : 2.25;
+    const auto expected = static_cast<std::size_t>(per_item * static_cast<double>(vertex_count + t.element_count())) + 64;
     for (int c = 0; c < chunk_count; ++c) {
         // The chunks of for_vertex_chunks below; chunk 0 holds room for all.
         const std::size_t begin = chunk_begin(vertex_count, c, chunk_count),
