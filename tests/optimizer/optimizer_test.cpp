@@ -191,36 +191,12 @@ TEST(Optimizer, MirroredTetConventionIsDetected) {
     EXPECT_EQ(b.blocks[0].nodes, b_input.blocks[0].nodes);  // connectivity restored as given
 }
 
-// The CLI summarises the input from these values instead of evaluating it
-// again: they must be exactly what element_qualities() gives for the input.
-TEST(Optimizer, InitialQualitiesAreTheInputsElementQualities) {
-    Mesh mirrored = test::jittered_tet_cube(3, 0.3);
-    for (std::size_t e = 0; e < mirrored.blocks[0].size(); ++e)
-        std::swap(mirrored.blocks[0].nodes[4 * e + 1], mirrored.blocks[0].nodes[4 * e + 2]);
-    const std::vector<Mesh> meshes = {test::jittered_tet_cube(3, 0.3), mirrored, test::jittered_square(5, 0.3, false),
-                                      test::jittered_square(5, 0.3, true), test::jittered_icosphere(2, 0.2)};
-    for (Metric metric : {Metric::MeanRatio, Metric::ScaledJacobian, Metric::MinAngle}) {
-        for (const Mesh& input : meshes) {
-            Mesh m = input;
-            OptimizeOptions o = quick(1);
-            o.metric = metric;
-            int calls = 0;
-            std::vector<double> seen;
-            o.initial_qualities = [&](std::span<const double> q) {
-                ++calls;
-                seen.assign(q.begin(), q.end());
-            };
-            optimize(m, o);
-            EXPECT_EQ(calls, 1);
-            EXPECT_EQ(seen, element_qualities(input, metric)) << metric_name(metric);
-        }
-    }
-}
-
-// The final values handed over are the output's element qualities (tets and
-// planar meshes, bit for bit); a surface triangle measured against its input
-// normal is at most its quality against its own.
-TEST(Optimizer, FinalQualitiesAreTheOutputsElementQualities) {
+// The CLI summarises the input and writes the output's qualities from these
+// values instead of evaluating the meshes again: the initial ones must be
+// exactly what element_qualities() gives for the input, the final ones for
+// the output (tets and planar meshes, bit for bit); a surface triangle
+// measured against its input normal is at most its quality against its own.
+TEST(Optimizer, QualityCallbacksGiveTheElementQualities) {
     Mesh mirrored = test::jittered_tet_cube(3, 0.3);
     for (std::size_t e = 0; e < mirrored.blocks[0].size(); ++e)
         std::swap(mirrored.blocks[0].nodes[4 * e + 1], mirrored.blocks[0].nodes[4 * e + 2]);
@@ -232,24 +208,30 @@ TEST(Optimizer, FinalQualitiesAreTheOutputsElementQualities) {
             Mesh m = input;
             OptimizeOptions o = quick(2);
             o.metric = metric;
-            int calls = 0;
-            std::vector<double> seen;
+            int initial_calls = 0, final_calls = 0;
+            std::vector<double> initial, final;
+            o.initial_qualities = [&](std::span<const double> q) {
+                ++initial_calls;
+                initial.assign(q.begin(), q.end());
+            };
             o.final_qualities = [&](std::vector<double> q) {
-                ++calls;
-                seen = std::move(q);
+                ++final_calls;
+                final = std::move(q);
             };
             optimize(m, o);
-            EXPECT_EQ(calls, 1);
-            const std::vector<double> own = element_qualities(m, metric);
-            ASSERT_EQ(seen.size(), own.size());
-            moved += own != element_qualities(input, metric);
+            EXPECT_EQ(initial_calls, 1);
+            EXPECT_EQ(final_calls, 1);
+            const std::vector<double> before = element_qualities(input, metric), after = element_qualities(m, metric);
+            EXPECT_EQ(initial, before) << metric_name(metric);
+            ASSERT_EQ(final.size(), after.size());
+            moved += after != before;
             if (!detect_frame(m).planar && detect_frame(m).type == ElementType::Triangle) {
-                for (std::size_t e = 0; e < own.size(); ++e) EXPECT_LE(seen[e], own[e] + 1e-12) << e;
+                for (std::size_t e = 0; e < after.size(); ++e) EXPECT_LE(final[e], after[e] + 1e-12) << e;
             } else {
-                EXPECT_EQ(seen, own) << metric_name(metric);
+                EXPECT_EQ(final, after) << metric_name(metric);
             }
         }
-        EXPECT_GE(moved, 4) << metric_name(metric);  // the values compared are not the input's
+        EXPECT_GE(moved, 4) << metric_name(metric);  // the final values compared are not the input's
     }
 }
 
