@@ -97,7 +97,8 @@ struct OptimizeOptions {
     /// that a caller summarising or writing them need not evaluate the output
     /// again; for surface meshes each triangle measured against its input normal
     /// (element_qualities() takes the triangle's own). By value: a caller may
-    /// keep the vector without a copy. May be empty.
+    /// keep the vector without a copy. It comes just before optimize() returns,
+    /// before the new positions are written into the caller's mesh. May be empty.
     std::function<void(std::vector<double>)> final_qualities;
     /// Called once, during the set-up, with the surface the geometry report
     /// measures, in the input's vertex numbering (3 indices per triangle): a tet
