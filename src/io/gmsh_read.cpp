@@ -13,6 +13,7 @@
 
 #include "io/formats.hpp"
 #include "io/gmsh_common.hpp"
+#include "io/reserve_more.hpp"
 #include "io/text_scanner.hpp"
 
 namespace dmo::io {
@@ -459,20 +460,16 @@ private:
 
     // ---- $Elements -------------------------------------------------------------
 
-    // The block that takes the next element: the last one when it has the same
-    // type and entity (consecutive elements are grouped), else a new one.
     // Room for `count` more elements of k nodes (the counts were checked
     // against the file size): no growth by doubling over a large block.
     static void reserve_for(ElementBlock& block, std::size_t count, int k) {
-        const auto more = [](auto& v, std::size_t extra) {
-            const std::size_t need = v.size() + extra;
-            if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
-        };
-        more(block.nodes, count * static_cast<std::size_t>(k));
-        more(block.entity, count);
-        more(block.ids, count);
+        reserve_more(block.nodes, count * static_cast<std::size_t>(k));
+        reserve_more(block.entity, count);
+        reserve_more(block.ids, count);
     }
 
+    // The block that takes the next element: the last one when it has the same
+    // type and entity (consecutive elements are grouped), else a new one.
     ElementBlock& block_for(ElementType type, int entity_dim, int entity_tag) {
         if (!mesh_.blocks.empty()) {
             ElementBlock& last = mesh_.blocks.back();

@@ -28,8 +28,6 @@ using gmsh::NodeRun;
 
 constexpr std::int64_t kMaxInt = std::numeric_limits<std::int32_t>::max();
 
-using Sink = TextSink;
-
 // A run of consecutive elements of one block with the same output entity.
 struct ElementRun {
     std::size_t block = 0;
@@ -280,7 +278,7 @@ Plan make_plan(const Mesh& mesh, bool v4) {
     return plan;
 }
 
-void write_header(Sink& out, const char* version, bool binary) {
+void write_header(TextSink& out, const char* version, bool binary) {
     out << "$MeshFormat\n" << version << (binary ? " 1 8\n" : " 0 8\n");
     if (binary) {
         out.raw<std::int32_t>(1);
@@ -289,7 +287,7 @@ void write_header(Sink& out, const char* version, bool binary) {
     out << "$EndMeshFormat\n";
 }
 
-void write_physical_names(Sink& out, const Mesh& mesh) {
+void write_physical_names(TextSink& out, const Mesh& mesh) {
     if (const std::string* names = gmsh::find_passthrough(mesh, gmsh::kPhysicalNames)) {
         out << "$PhysicalNames\n" << *names;
         if (!names->empty() && names->back() != '\n') out << "\n";
@@ -304,7 +302,7 @@ std::int64_t max_of(const std::vector<std::int64_t>& v) {
     return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
 }
 
-void write_entities_binary(Sink& out, const Entities& entities) {
+void write_entities_binary(TextSink& out, const Entities& entities) {
     std::uint64_t counts[4] = {0, 0, 0, 0};
     for (const Entity& e : entities.list) ++counts[e.dim];
     for (std::uint64_t c : counts) out.raw<std::uint64_t>(c);
@@ -322,7 +320,7 @@ void write_entities_binary(Sink& out, const Entities& entities) {
         }
 }
 
-void write_v4(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
+void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     write_header(out, "4.1", binary);
     write_physical_names(out, mesh);
     if (plan.write_entities) {
@@ -421,7 +419,7 @@ void write_v4(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     out << "$EndElements\n";
 }
 
-void write_v2(Sink& out, const Mesh& mesh, const Plan& plan, bool binary) {
+void write_v2(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     write_header(out, "2.2", binary);
     write_physical_names(out, mesh);
 
@@ -487,7 +485,7 @@ void write_gmsh(std::ostream& stream, const Mesh& mesh, const WriteOptions& opti
     else if (options.msh_version != "4.1" && options.msh_version != "4" && !options.msh_version.empty())
         throw OptionError("unsupported Gmsh version '" + options.msh_version + "' (use 2.2 or 4.1)");
     const Plan plan = make_plan(mesh, v4);
-    Sink out(stream);
+    TextSink out(stream);
     if (v4)
         write_v4(out, mesh, plan, options.binary);
     else

@@ -2,6 +2,8 @@
 // Bounds-checked reading and endian-aware writing of binary numbers, for the
 // binary variants of PLY, STL, legacy VTK and VTU. Every read checks the
 // remaining size first, so truncated or lying files give an InputError.
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -54,14 +56,7 @@ public:
 
 private:
     template <class T>
-    T swap_if_needed(T value) const {
-        if (big_endian_ == (std::endian::native == std::endian::big)) return value;
-        unsigned char bytes[sizeof(T)];
-        std::memcpy(bytes, &value, sizeof(T));
-        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-        std::memcpy(&value, bytes, sizeof(T));
-        return value;
-    }
+    T swap_if_needed(T value) const;
 
     std::string_view data_;
     std::size_t pos_;
@@ -69,24 +64,33 @@ private:
     const std::string& path_;
 };
 
+/// The bytes of `value` in the requested byte order (reversed when that is
+/// not the machine's): what a writer stores, and, applied to the bytes read, the value.
+template <class T>
+std::array<char, sizeof(T)> ordered_bytes(T value, bool big_endian) {
+    std::array<char, sizeof(T)> bytes;
+    std::memcpy(bytes.data(), &value, sizeof(T));
+    if (big_endian != (std::endian::native == std::endian::big)) std::reverse(bytes.begin(), bytes.end());
+    return bytes;
+}
+
+template <class T>
+T ByteReader::swap_if_needed(T value) const {
+    const auto bytes = ordered_bytes(value, big_endian_);
+    std::memcpy(&value, bytes.data(), sizeof(T));
+    return value;
+}
+
 /// Writes the bytes of `value` in the requested byte order.
 template <class T>
 void put_binary(std::ostream& out, T value, bool big_endian) {
-    unsigned char bytes[sizeof(T)];
-    std::memcpy(bytes, &value, sizeof(T));
-    if (big_endian != (std::endian::native == std::endian::big))
-        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-    out.write(reinterpret_cast<const char*>(bytes), sizeof(T));
+    out.write(ordered_bytes(value, big_endian).data(), sizeof(T));
 }
 
 /// Appends the bytes of `value` (little-endian) to a byte string.
 template <class T>
 void append_le(std::string& buffer, T value) {
-    unsigned char bytes[sizeof(T)];
-    std::memcpy(bytes, &value, sizeof(T));
-    if constexpr (std::endian::native == std::endian::big)
-        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-    buffer.append(reinterpret_cast<const char*>(bytes), sizeof(T));
+    buffer.append(ordered_bytes(value, false).data(), sizeof(T));
 }
 
 }  // namespace dmo::io::surface

@@ -4,15 +4,14 @@
 // and raw binary values, gathered in memory and written in large pieces. An
 // std::ostream formats each value through its locale machinery, several times
 // slower for the millions of numbers of a large mesh.
-#include <bit>
 #include <charconv>
 #include <cstddef>
-#include <cstring>
 #include <ostream>
 #include <string>
 #include <string_view>
 #include <type_traits>
-#include <utility>
+
+#include "io/surface_binary.hpp"
 
 namespace dmo::io {
 
@@ -66,11 +65,7 @@ public:
     /// ... or in the byte order asked for.
     template <class T>
     void raw(T value, bool big_endian) {
-        char bytes[sizeof(T)];
-        std::memcpy(bytes, &value, sizeof(T));
-        if (big_endian != (std::endian::native == std::endian::big))
-            for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-        buffer_.append(bytes, sizeof(T));
+        buffer_.append(surface::ordered_bytes(value, big_endian).data(), sizeof(T));
         maybe_flush();
     }
     void flush() {

@@ -428,8 +428,7 @@ private:
     vtk::CellDataPick pick_;
 };
 
-// Writes one value per line in ASCII, or big-endian binary.
-// Values as text or as big-endian binary (legacy VTK's byte order).
+// Values as text, one record per line, or as big-endian binary (legacy VTK's byte order).
 class VtkWriter {
 public:
     VtkWriter(TextSink& out, bool binary) : out_(out), binary_(binary) {}

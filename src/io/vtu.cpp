@@ -17,6 +17,7 @@
 
 #include "dmo/error.hpp"
 #include "io/formats.hpp"
+#include "io/reserve_more.hpp"
 #include "io/surface_binary.hpp"
 #include "io/surface_blocks.hpp"
 #include "io/text_scanner.hpp"
@@ -277,7 +278,7 @@ private:
             if (da == nullptr) fail(piece, "<Piece> has no <Points> DataArray");
             if (count_attribute(*da, "NumberOfComponents", 1) != 3) fail(*da, "Points must have 3 components");
             const std::vector<double> xyz = read_reals(*da, 3 * static_cast<std::uint64_t>(n_points));
-            points_.reserve(points_.size() + xyz.size() / 3);
+            reserve_more(points_, xyz.size() / 3);
             for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) points_.push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
             if (points_.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
                 fail(piece, "too many points");
@@ -297,12 +298,9 @@ private:
         const std::vector<std::int64_t> types = read_ints(*types_da, static_cast<std::uint64_t>(n_cells));
         const auto start = cells.offsets.back();
         // Room for this piece (several pieces grow the arrays piece by piece, not value by value).
-        const auto more = [](auto& v, std::size_t extra) {
-            if (v.size() + extra > v.capacity()) v.reserve(std::max(v.size() + extra, 2 * v.capacity()));
-        };
-        more(cells.offsets, ends.size());
-        more(cells.connectivity, connectivity.size());
-        more(cells.types, types.size());
+        reserve_more(cells.offsets, ends.size());
+        reserve_more(cells.connectivity, connectivity.size());
+        reserve_more(cells.types, types.size());
         for (std::int64_t end : ends) {
             if (end < 0 || end > size) fail(*offsets_da, "cell offset " + std::to_string(end) + " out of range");
             cells.offsets.push_back(start + end);
