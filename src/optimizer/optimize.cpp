@@ -265,19 +265,17 @@ double element_q(const Context& c, std::size_t e) {
                                  : element_quality(c.options.metric, c.topology.type, view, n);
 }
 
-std::vector<double> qualities(const Context& c) {
-    std::vector<double> q(c.topology.element_count());
-#pragma omp parallel for schedule(static) num_threads(resolve_threads(c.options.threads))
-    for (std::int64_t e = 0; e < static_cast<std::int64_t>(q.size()); ++e)
-        q[static_cast<std::size_t>(e)] = element_q(c, static_cast<std::size_t>(e));
-    return q;
-}
-
-// Recomputes every element, in place.
+// Evaluates every element into q (sized to the element count), in place.
 void update_all_qualities(const Context& c, std::vector<double>& q) {
 #pragma omp parallel for schedule(static) num_threads(q.size() < 4096 ? 1 : resolve_threads(c.options.threads))
     for (std::int64_t e = 0; e < static_cast<std::int64_t>(q.size()); ++e)
         q[static_cast<std::size_t>(e)] = element_q(c, static_cast<std::size_t>(e));
+}
+
+std::vector<double> qualities(const Context& c) {
+    std::vector<double> q(c.topology.element_count());
+    update_all_qualities(c, q);
+    return q;
 }
 
 // Recomputes the listed elements.
@@ -374,7 +372,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     c.topology = build_topology(c.frame.type, take_oriented_elements(mesh, c.frame), mesh.points.size());
     if (options.surface_triangles) {
         std::vector<std::int32_t> surface = surface_triangles(c.topology);
-        for (std::int32_t& v : surface) v = input_vertex.empty() ? v : input_vertex[static_cast<std::size_t>(v)];
+        for (std::int32_t& v : surface) v = input_vertex[static_cast<std::size_t>(v)];
         options.surface_triangles(surface);
     }
     clock.lap("topology");

@@ -27,33 +27,12 @@ double signed_area(const std::vector<Vec3>& p, const std::vector<std::int32_t>& 
     return a;
 }
 
-}  // namespace
-
-GeometryChange compare_geometry(const Mesh& before, const Mesh& after) {
-    return compare_geometry(before.points, after);
-}
-
-GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after) {
-    return compare_geometry(before_points, after, surface_triangles(after));
-}
-
-std::vector<std::int32_t> surface_triangles(const Mesh& mesh) {
-    const MeshFrame frame = detect_frame(mesh);
-    return surface_triangles(build_topology(frame.type, oriented_elements(mesh, frame), mesh.points.size()));
-}
-
-GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after,
-                                const std::vector<std::int32_t>& tris) {
-    if (tris.size() % 3 != 0) throw InputError("compare_geometry: the surface's index count is not a multiple of 3");
-    const auto n = static_cast<std::int64_t>(std::min(before_points.size(), after.points.size()));
-    for (std::int32_t v : tris)
-        if (v < 0 || v >= n)
-            throw InputError("compare_geometry: surface vertex " + std::to_string(v) + " out of range (" +
-                             std::to_string(n) + " vertices)");
+// The comparison on surface `tris` of `after` (valid indices); `closed`: a
+// surface mesh whose triangles close (every edge in two, none in more), so
+// that it encloses a volume.
+GeometryChange measure(const std::vector<Vec3>& before_points, const Mesh& after, const MeshFrame& frame,
+                       const std::vector<std::int32_t>& tris, bool closed) {
     GeometryChange g;
-    // Element kind and orientation from the output: the connectivity is the
-    // same, and the optimiser never inverts an element.
-    const MeshFrame frame = detect_frame(after);
     g.diagonal = bounding_diagonal(before_points);
     for (std::size_t v = 0; v < before_points.size() && v < after.points.size(); ++v)
         g.max_vertex_move = std::max(g.max_vertex_move, norm(after.points[v] - before_points[v]));
@@ -71,15 +50,49 @@ GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Me
         const std::vector<std::int32_t> tets = oriented_elements(after, frame);
         const double v0 = tet_volume(before_points, tets);
         if (v0 != 0) g.relative_volume = tet_volume(after.points, tets) / v0;
-    } else if (!frame.planar) {
-        // A closed surface (every edge in two triangles, none in more) encloses a volume.
-        const Topology t = build_topology(ElementType::Triangle, tris, after.points.size());
-        if (t.boundary_facets.empty() && t.non_manifold_facets == 0) {
-            const double v0 = enclosed_volume(before_points, tris);
-            if (std::abs(v0) > 0) g.relative_volume = enclosed_volume(after.points, tris) / v0;
-        }
+    } else if (closed) {
+        const double v0 = enclosed_volume(before_points, tris);
+        if (std::abs(v0) > 0) g.relative_volume = enclosed_volume(after.points, tris) / v0;
     }
     return g;
+}
+
+bool encloses(const Topology& t) { return t.boundary_facets.empty() && t.non_manifold_facets == 0; }
+
+}  // namespace
+
+GeometryChange compare_geometry(const Mesh& before, const Mesh& after) {
+    return compare_geometry(before.points, after);
+}
+
+GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after) {
+    // Element kind and orientation from the output: the connectivity is the
+    // same, and the optimiser never inverts an element. One topology gives
+    // the surface and whether it is closed.
+    const MeshFrame frame = detect_frame(after);
+    const Topology t = build_topology(frame.type, oriented_elements(after, frame), after.points.size());
+    const bool surface_mesh = frame.type != ElementType::Tetrahedron && !frame.planar;
+    return measure(before_points, after, frame, surface_triangles(t), surface_mesh && encloses(t));
+}
+
+std::vector<std::int32_t> surface_triangles(const Mesh& mesh) {
+    const MeshFrame frame = detect_frame(mesh);
+    return surface_triangles(build_topology(frame.type, oriented_elements(mesh, frame), mesh.points.size()));
+}
+
+GeometryChange compare_geometry(const std::vector<Vec3>& before_points, const Mesh& after,
+                                const std::vector<std::int32_t>& tris) {
+    if (tris.size() % 3 != 0) throw InputError("compare_geometry: the surface's index count is not a multiple of 3");
+    const auto n = static_cast<std::int64_t>(std::min(before_points.size(), after.points.size()));
+    for (std::int32_t v : tris)
+        if (v < 0 || v >= n)
+            throw InputError("compare_geometry: surface vertex " + std::to_string(v) + " out of range (" +
+                             std::to_string(n) + " vertices)");
+    const MeshFrame frame = detect_frame(after);
+    const bool surface_mesh = frame.type != ElementType::Tetrahedron && !frame.planar;
+    // Whether the given triangles close (every edge in two of them, none in more).
+    const bool closed = surface_mesh && encloses(build_topology(ElementType::Triangle, tris, after.points.size()));
+    return measure(before_points, after, frame, tris, closed);
 }
 
 }  // namespace dmo
