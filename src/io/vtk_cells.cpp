@@ -42,12 +42,12 @@ void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, 
     // Elements still to come per kind (the fixed-size cell types), so that a
     // block is given room for them when it starts: no growth by doubling
     // over large blocks.
+    constexpr std::array<ElementType, 5> kinds = {ElementType::Point, ElementType::Line, ElementType::Triangle,
+                                                  ElementType::Quad, ElementType::Tetrahedron};
     std::array<std::size_t, 5> remaining{};
-    for (std::size_t c = 0; c < n; ++c) {
-        const std::int64_t t = cells.types[c];
-        const int kind = t == 1 ? 0 : t == 3 ? 1 : t == 5 ? 2 : t == 9 ? 3 : t == 10 ? 4 : -1;
-        if (kind >= 0) ++remaining[static_cast<std::size_t>(kind)];
-    }
+    for (std::size_t c = 0; c < n; ++c)
+        for (ElementType kind : kinds)
+            if (cells.types[c] == cell_type(kind)) ++remaining[static_cast<std::size_t>(kind)];
     std::vector<std::int32_t> nodes;
     for (std::size_t c = 0; c < n; ++c) {
         const std::int64_t begin = cells.offsets[c];
