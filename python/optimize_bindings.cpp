@@ -54,6 +54,7 @@ py::dict report_dict(const OptimizeReport& r) {
     d["vertices"] = vertices_dict(r.vertices);
     d["inverted_before"] = r.inverted_before;
     d["inverted_after"] = r.inverted_after;
+    d["inverted_elements"] = py::cast(r.inverted_elements);  // 0-based, input order
     d["history"] = history;
     d["warnings"] = py::cast(r.warnings);
     return d;

@@ -30,11 +30,12 @@
 
 namespace {
 
-constexpr int kExitInternal = 1, kExitUsage = 2, kExitInput = 3, kExitOutput = 4;
+constexpr int kExitInternal = 1, kExitUsage = 2, kExitInput = 3, kExitOutput = 4, kExitInverted = 5;
 
 const char* kExitCodes =
     "Exit codes: 0 success, 1 internal error, 2 invalid command line or options,\n"
-    "            3 unreadable or invalid input mesh, 4 output could not be written.";
+    "            3 unreadable or invalid input mesh, 4 output could not be written,\n"
+    "            5 output written, but it still has inverted elements (listed).";
 
 struct IoArgs {
     std::string input, output, format = "auto", output_format = "auto", msh_version = "4.1";
@@ -206,6 +207,19 @@ int run_optimize(const OptimizeArgs& a) {
             fmt::print(", {} change {:+.4f} %", frame.planar ? "area" : "volume", 100.0 * (*geometry.relative_volume - 1.0));
         fmt::print("\nwrote {}\n", a.io.output);
     }
+    if (r.inverted_before > 0 || r.inverted_after > 0) {
+        const std::vector<std::size_t> ids = dmo::cli::remaining_ids(r);
+        if (!a.quiet || !ids.empty())
+            fmt::print(stderr, "{}: {} of {} inverted elements untangled", a.io.input,
+                       r.inverted_before > r.inverted_after ? r.inverted_before - r.inverted_after : 0, r.inverted_before);
+        if (!ids.empty()) {
+            fmt::print(stderr, "; {} remain{} (file ids of {} elements):", ids.size(), ids.size() == 1 ? "s" : "",
+                       dmo::element_type_name(frame.type));
+            for (std::size_t i = 0; i < std::min<std::size_t>(ids.size(), 20); ++i) fmt::print(stderr, " {}", ids[i]);
+            if (ids.size() > 20) fmt::print(stderr, " ... (all in the report)");
+        }
+        if (!a.quiet || !ids.empty()) fmt::print(stderr, "\n");
+    }
     if (!a.report.empty()) {
         nlohmann::json j = dmo::cli::to_json(r);
         j["input"] = a.io.input;
@@ -243,7 +257,7 @@ int run_optimize(const OptimizeArgs& a) {
         const std::string text = j.dump(2) + "\n";
         dmo::write_text_atomically(a.report, text);
     }
-    return 0;
+    return r.inverted_after > 0 ? kExitInverted : 0;
 }
 
 }  // namespace

@@ -138,7 +138,10 @@ struct OptimizeReport {
     int threads = 1;
     std::string stop_reason;          ///< "converged: ...", "stalled: ...", or "iteration cap"
     VertexCounts vertices;
-    std::size_t inverted_before = 0, inverted_after = 0;
+    std::size_t inverted_before = 0, inverted_after = 0;  ///< elements with quality <= 0 in the input and the output
+    /// The elements still inverted in the output: indices among the elements of the
+    /// optimised type, in the input's order (0-based), ascending.
+    std::vector<std::size_t> inverted_elements;
     std::vector<SweepRecord> history;
     std::vector<std::string> warnings;  ///< e.g. non-manifold vertices held fixed
 };

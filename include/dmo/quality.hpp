@@ -37,8 +37,9 @@ struct MeshFrame {
 MeshFrame detect_frame(const Mesh& mesh);
 
 /// Quality of every element of the primary type, in file order. Surface
-/// triangles (non-planar) are measured along their own normal (never negative
-/// unless degenerate).
+/// elements (non-planar) are measured along their own normal, negated when
+/// they are folded over: when, in a consistent winding of their connected
+/// part, their normal points against the mean of their corners' normals.
 std::vector<double> element_qualities(const Mesh& mesh, Metric metric);
 std::vector<double> element_qualities(const Mesh& mesh, const MeshFrame& frame, Metric metric);
 

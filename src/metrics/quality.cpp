@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "mesh/mesh_utils.hpp"
+#include "mesh/surface_orientation.hpp"
 #include "mesh/vec.hpp"
 
 namespace dmo {
@@ -126,9 +127,25 @@ std::vector<double> element_qualities(const Mesh& mesh, Metric metric) {
     return element_qualities(mesh, detect_frame(mesh), metric);
 }
 
+// Surfaces: the normal each element (in file order and winding) is measured
+// along: its own, negated when it is folded over its neighbours.
+std::vector<Vec3> surface_reference_normals(const Mesh& mesh, ElementType type) {
+    const int k = nodes_per_element(type);
+    std::vector<std::int32_t> elements = mesh.elements_of(type);
+    const std::vector<std::uint8_t> flip = winding_flips(elements, k, mesh.points.size());
+    for (std::size_t e = 0; e < flip.size(); ++e)
+        if (flip[e]) std::reverse(elements.begin() + static_cast<std::ptrdiff_t>(e) * k, elements.begin() + static_cast<std::ptrdiff_t>(e + 1) * k);
+    std::vector<Vec3> n = fold_aware_normals(elements, k, mesh.points);
+    for (std::size_t e = 0; e < flip.size(); ++e)
+        if (flip[e]) n[e] = -1.0 * n[e];
+    return n;
+}
+
 std::vector<double> element_qualities(const Mesh& mesh, const MeshFrame& frame, Metric metric) {
     const int k = nodes_per_element(frame.type);
     std::vector<double> out(mesh.count_of(frame.type));
+    const bool surface = !frame.planar && frame.type != ElementType::Tetrahedron;
+    const std::vector<Vec3> surface_normal = surface ? surface_reference_normals(mesh, frame.type) : std::vector<Vec3>{};
     // Block by block (no copy of the connectivity); elements are independent,
     // so the parallel loop gives the serial result.
     std::size_t first = 0;
@@ -141,11 +158,7 @@ std::vector<double> element_qualities(const Mesh& mesh, const MeshFrame& frame, 
             Vec3 p[4];
             for (int j = 0; j < k; ++j) p[j] = mesh.points[static_cast<std::size_t>(cells[e * k + j])];
             if (frame.mirrored) std::swap(p[1], p[2]);
-            Vec3 n = frame.normal;
-            if (!frame.planar && frame.type != ElementType::Tetrahedron) {
-                n = normalized(cross(p[1] - p[0], p[k - 1] - p[0]));
-                if (k == 4) n = normalized(cross(p[2] - p[0], p[3] - p[1]));
-            }
+            const Vec3 n = surface ? surface_normal[first + static_cast<std::size_t>(e)] : frame.normal;
             out[first + static_cast<std::size_t>(e)] =
                 element_quality(metric, frame.type, std::span<const Vec3>(p, static_cast<std::size_t>(k)), n);
         }

@@ -16,6 +16,7 @@
 #include "dmo/quality.hpp"
 #include "mesh/mesh_utils.hpp"
 #include "mesh/spatial_order.hpp"
+#include "mesh/surface_orientation.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/vec.hpp"
 #include "optimizer/candidate_spaces.hpp"
@@ -23,6 +24,7 @@
 #include "optimizer/fast_mean_ratio.hpp"
 #include "optimizer/fast_surface_mean_ratio.hpp"
 #include "optimizer/surface_roles.hpp"
+#include "optimizer/untangling_evaluator.hpp"
 #include "optimizer/vertex_roles.hpp"
 #include "optimizer/vertex_search.hpp"
 #include "parallel/coloring.hpp"
@@ -57,6 +59,28 @@ std::array<Vec3, 2> plane_axes(const Vec3& n) {
     return {e1, cross(n, e1)};
 }
 
+// Where every vertex must stay: finite and inside the input's bounding box
+// enlarged by a margin. A move outside is refused; a sweep that still breaks
+// the result guard (this box, the inverted count, the minimum) is undone from
+// its move log.
+struct ResultBox {
+    Vec3 lo{}, hi{};
+    bool contains(const Vec3& p) const {
+        for (int k = 0; k < 3; ++k)
+            if (!(p[k] >= lo[k] && p[k] <= hi[k])) return false;  // NaN fails too
+        return true;
+    }
+};
+
+ResultBox result_box(const std::vector<Vec3>& points) {
+    ResultBox box{points.front(), points.front()};
+    for (const Vec3& p : points)
+        for (int k = 0; k < 3; ++k) box.lo[k] = std::min(box.lo[k], p[k]), box.hi[k] = std::max(box.hi[k], p[k]);
+    const double margin = 0.01 * norm(box.hi - box.lo);
+    for (int k = 0; k < 3; ++k) box.lo[k] -= margin, box.hi[k] += margin;
+    return box;
+}
+
 struct Context {
     Mesh& mesh;
     const OptimizeOptions& options;
@@ -65,6 +89,11 @@ struct Context {
     VertexRoles roles;
     std::array<Vec3, 2> axes2{};
     std::vector<double> local_length;  ///< mean distance to the one-ring at the start
+    /// Largest distance to the one-ring at the start: a candidate grid never
+    /// spans more than kReach times it, however far the one-ring has spread
+    /// (a folded vertex must not be able to walk away step by step).
+    std::vector<double> input_reach;
+    ResultBox box;
     SearchParams search;
     std::unique_ptr<SurfaceModel> model;  ///< estimated surface (surface meshes, sliding tet boundaries)
     std::vector<std::int32_t> nearest;    ///< per vertex: its nearest original vertex on the model
@@ -80,18 +109,15 @@ struct Context {
 
 
 
+// Candidate grids span at most this many times a vertex's input one-ring reach.
+constexpr double kReach = 2.0;
+
+double capped(const Context& c, std::int32_t v, double extent) {
+    return std::min(extent, kReach * c.input_reach[static_cast<std::size_t>(v)]);
+}
+
 const std::vector<Vec3>* normals(const Context& c) { return c.element_normal.empty() ? nullptr : &c.element_normal; }
 
-// Unit normal of each 2D element at the input positions (quads: of the diagonals).
-std::vector<Vec3> input_element_normals(const Topology& t, const std::vector<Vec3>& p) {
-    std::vector<Vec3> n(t.element_count());
-    for (std::size_t e = 0; e < n.size(); ++e) {
-        const std::int32_t* el = &t.elements[e * static_cast<std::size_t>(t.nodes)];
-        n[e] = t.nodes == 4 ? normalized(cross(p[el[2]] - p[el[0]], p[el[3]] - p[el[1]]))
-                            : normalized(cross(p[el[1]] - p[el[0]], p[el[2]] - p[el[0]]));
-    }
-    return n;
-}
 
 template <int D>
 FlatSpace<D> flat_space(const Context& c, std::int32_t v, const std::array<Vec3, D>& axes) {
@@ -102,6 +128,7 @@ FlatSpace<D> flat_space(const Context& c, std::int32_t v, const std::array<Vec3,
         const Vec3 d = c.mesh.points[w] - space.origin;
         for (int k = 0; k < D; ++k) space.extents[k] = std::max(space.extents[k], std::abs(dot(d, axes[k])));
     }
+    for (int k = 0; k < D; ++k) space.extents[k] = capped(c, v, space.extents[k]);
     return space;
 }
 
@@ -114,6 +141,7 @@ GivenSurfaceSpace given_surface_space(const Context& c, std::int32_t v) {
         const Vec3 d = c.mesh.points[w] - space.origin;
         for (int k = 0; k < 2; ++k) space.extents[k] = std::max(space.extents[k], std::abs(dot(d, space.axes[k])));
     }
+    for (int k = 0; k < 2; ++k) space.extents[k] = capped(c, v, space.extents[k]);
     return space;
 }
 
@@ -137,6 +165,7 @@ EstimatedSurfaceSpace estimated_surface_space(const Context& c, std::int32_t v, 
         space.extents[0] = std::max(space.extents[0], std::abs(dot(d, f.t1)));
         space.extents[1] = std::max(space.extents[1], std::abs(dot(d, f.t2)));
     }
+    for (int k = 0; k < 2; ++k) space.extents[k] = capped(c, v, space.extents[k]);
     return space;
 }
 
@@ -147,12 +176,14 @@ CurveSpace curve_space(Context& c, std::int32_t v) {
     space.s = pos.s;
     for (std::int32_t w : c.topology.vertex_neighbors.row(v))
         space.reach = std::max(space.reach, norm(c.mesh.points[w] - c.mesh.points[v]));
+    space.reach = capped(c, v, space.reach);
     return space;
 }
 
 // Whether a search result is worth the move (options.min_improvement).
 template <int D, class Evaluator>
 bool moves(const Context& c, const SearchResult<D>& r, const Evaluator& eval) {
+    if constexpr (std::is_same_v<Evaluator, UntanglingEvaluator<ResultBox>>) return r.improved;  // scores, not qualities
     return r.improved && (c.options.min_improvement <= 0 ||
                           eval.to_quality(r.quality) - eval.to_quality(r.start_quality) > c.options.min_improvement);
 }
@@ -161,7 +192,7 @@ bool moves(const Context& c, const SearchResult<D>& r, const Evaluator& eval) {
 // local edge length (0 when the vertex stays).
 template <int D, class Evaluator>
 double accept(Context& c, std::int32_t v, const SearchResult<D>& r, const Evaluator& eval) {
-    if (!moves(c, r, eval)) return 0.0;
+    if (!moves(c, r, eval) || !c.box.contains(r.position)) return 0.0;
     const double move = norm(r.position - c.mesh.points[v]) / c.local_length[v];
     c.mesh.points[v] = r.position;
     return move;
@@ -236,6 +267,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
         space.origin = c.mesh.points[v];
         for (std::int32_t w : c.topology.vertex_neighbors.row(v))
             for (int k = 0; k < 3; ++k) space.extents[k] = std::max(space.extents[k], std::abs(c.mesh.points[w][k] - space.origin[k]));
+        for (int k = 0; k < 3; ++k) space.extents[k] = capped(c, v, space.extents[k]);
         return accept(c, v, search_vertex(space, eval, c.search, scratch), eval);
     }
     const FlatSpace<2> flat = flat_space<2>(c, v, c.axes2);
@@ -293,26 +325,36 @@ void update_qualities(const Context& c, std::vector<double>& q, const std::vecto
 // (vectorised, the same rounding for every thread count).
 struct SweepQuality {
     double min = 0, mean = 0, changeable_min = std::numeric_limits<double>::infinity();
+    /// The minimum over valid (quality > 0) elements a move can change: the
+    /// focus band's base while inverted elements remain.
+    double changeable_valid_min = std::numeric_limits<double>::infinity();
+    std::size_t inverted = 0;  ///< elements with quality <= 0 (or NaN)
 };
 SweepQuality sweep_quality(const std::vector<double>& q, const std::vector<std::uint8_t>& changeable) {
     SweepQuality r;
     if (q.empty()) return r;
     constexpr std::size_t kLanes = 8;
-    double lo[kLanes], sum[kLanes], movable_lo[kLanes];
+    double lo[kLanes], sum[kLanes], movable_lo[kLanes], valid_lo[kLanes];
+    std::size_t inverted[kLanes];
     for (std::size_t k = 0; k < kLanes; ++k)
-        lo[k] = movable_lo[k] = std::numeric_limits<double>::infinity(), sum[k] = 0;
+        lo[k] = movable_lo[k] = valid_lo[k] = std::numeric_limits<double>::infinity(), sum[k] = 0, inverted[k] = 0;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
     const std::size_t n = q.size(), whole = n - n % kLanes;
     for (std::size_t e = 0; e < whole; e += kLanes)
         for (std::size_t k = 0; k < kLanes; ++k) {
             const double v = q[e + k];
             lo[k] = std::min(lo[k], v);
             sum[k] += v;
-            movable_lo[k] = std::min(movable_lo[k], changeable[e + k] ? v : std::numeric_limits<double>::infinity());
+            movable_lo[k] = std::min(movable_lo[k], changeable[e + k] ? v : kInf);
+            valid_lo[k] = std::min(valid_lo[k], changeable[e + k] && v > 0 ? v : kInf);
+            inverted[k] += !(v > 0);
         }
     for (std::size_t e = whole; e < n; ++e) {
         lo[0] = std::min(lo[0], q[e]);
         sum[e - whole] += q[e];
         if (changeable[e]) movable_lo[0] = std::min(movable_lo[0], q[e]);
+        if (changeable[e] && q[e] > 0) valid_lo[0] = std::min(valid_lo[0], q[e]);
+        inverted[0] += !(q[e] > 0);
     }
     double total = 0;
     r.min = lo[0];
@@ -320,6 +362,8 @@ SweepQuality sweep_quality(const std::vector<double>& q, const std::vector<std::
     for (std::size_t k = 0; k < kLanes; ++k) {
         r.min = std::min(r.min, lo[k]);
         r.changeable_min = std::min(r.changeable_min, movable_lo[k]);
+        r.changeable_valid_min = std::min(r.changeable_valid_min, valid_lo[k]);
+        r.inverted += inverted[k];
         total += sum[k];
     }
     r.mean = total / static_cast<double>(n);
@@ -327,7 +371,57 @@ SweepQuality sweep_quality(const std::vector<double>& q, const std::vector<std::
 }
 
 std::size_t count_inverted(const std::vector<double>& q) {
-    return static_cast<std::size_t>(std::count_if(q.begin(), q.end(), [](double v) { return v <= 0; }));
+    return static_cast<std::size_t>(std::count_if(q.begin(), q.end(), [](double v) { return !(v > 0); }));
+}
+
+// Vertices with an inverted (or NaN) element are scored by the untangling objective.
+// (A vertex whose neighbour's untangling move inverted one of its elements is
+// marked during the sweep; each is asked whether it is still tangled when reached.)
+void mark_tangled(const Context& c, const std::vector<double>& q, const std::vector<std::uint8_t>& movable,
+                  std::vector<std::atomic<std::uint8_t>>& tangled) {
+    for (auto& t : tangled) t.store(0, std::memory_order_relaxed);
+    const auto nodes = static_cast<std::size_t>(c.topology.nodes);
+    for (std::size_t e = 0; e < q.size(); ++e) {
+        if (q[e] > 0) continue;
+        for (std::size_t j = 0; j < nodes; ++j) {
+            const auto v = static_cast<std::size_t>(c.topology.elements[e * nodes + j]);
+            if (movable[v]) tangled[v].store(1, std::memory_order_relaxed);
+        }
+    }
+}
+
+// A vertex's state before its move in a sweep.
+struct MoveRecord {
+    std::int32_t vertex;
+    Vec3 position;
+    double curve_s;
+    std::int32_t nearest;
+};
+
+MoveRecord record_of(const Context& c, std::int32_t v) {
+    const auto i = static_cast<std::size_t>(v);
+    return {v, c.mesh.points[i], c.roles.curves.position.empty() ? 0.0 : c.roles.curves.position[i].s,
+            c.nearest.empty() ? 0 : c.nearest[i]};
+}
+
+void restore(Context& c, const MoveRecord& r) {
+    const auto i = static_cast<std::size_t>(r.vertex);
+    c.mesh.points[i] = r.position;
+    if (!c.roles.curves.position.empty()) c.roles.curves.position[i].s = r.curve_s;
+    if (!c.nearest.empty()) c.nearest[i] = r.nearest;
+}
+
+// Why a sweep's result must be undone (empty when it may stand).
+std::string guard_violation(const Context& c, const std::vector<std::vector<MoveRecord>>& logs, const ResultBox& box,
+                            std::size_t inverted, std::size_t inverted_before, double min, double min_before) {
+    for (const auto& log : logs)
+        for (const MoveRecord& r : log)
+            if (!box.contains(c.mesh.points[static_cast<std::size_t>(r.vertex)]))
+                return "a vertex left the input's bounding box";
+    if (inverted > inverted_before) return "the number of inverted elements rose";
+    // Rounding: the evaluators and the element metric may differ in the last bits.
+    if (!(min >= min_before - 1e-12 * (1.0 + std::abs(min_before)))) return "the minimum quality fell";
+    return {};
 }
 
 void check_mesh(const Mesh& mesh, const MeshFrame& frame, const OptimizeOptions& o) {
@@ -366,7 +460,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
                                  OptimizeReport report, std::vector<std::int32_t> element_order,
                                  const std::vector<std::int32_t>& input_vertex) {
     PhaseClock clock(report);
-    Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}, {}};
+    Context c{mesh, options, detect_frame(mesh), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
     check_mesh(mesh, c.frame, options);
     // `mesh` is optimize()'s working copy: its tets move into the topology.
     c.topology = build_topology(c.frame.type, take_oriented_elements(mesh, c.frame), mesh.points.size());
@@ -398,7 +492,8 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
                                        " triangles are oriented against their neighbours; measured as reoriented");
         clock.lap("surface_roles");
     }
-    if (surface_mesh) c.element_normal = input_element_normals(c.topology, mesh.points);
+    // Folded-over elements are measured against their neighbours' orientation: inverted, to be untangled.
+    if (surface_mesh) c.element_normal = fold_aware_normals(c.topology.elements, c.topology.nodes, mesh.points);
     c.axes2 = plane_axes(c.frame.normal);
     c.search = {options.grid, options.depth, options.initial_scale, options.max_recenters};
     report.vertices = c.roles.counts;
@@ -406,12 +501,18 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
 
     std::vector<std::uint8_t> movable(mesh.points.size(), 0);
     c.local_length.assign(mesh.points.size(), 1.0);
+    c.input_reach.assign(mesh.points.size(), 0.0);
     for (std::size_t v = 0; v < mesh.points.size(); ++v) {
         movable[v] = c.roles.role[v] != VertexRole::Fixed;
         const auto ring = c.topology.vertex_neighbors.row(v);
-        double sum = 0;
-        for (std::int32_t w : ring) sum += norm(mesh.points[w] - mesh.points[v]);
+        double sum = 0, reach = 0;
+        for (std::int32_t w : ring) {
+            const double d = norm(mesh.points[w] - mesh.points[v]);
+            sum += d;
+            reach = std::max(reach, d);
+        }
         if (!ring.empty() && sum > 0) c.local_length[v] = sum / static_cast<double>(ring.size());
+        c.input_reach[v] = reach;
     }
     clock.lap("local_lengths");
     const auto colors = color_vertices(c.topology.vertex_neighbors, movable);
@@ -435,7 +536,6 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         if (element_order.size() == q.size()) options.initial_qualities(in_input_order());
         else options.initial_qualities(q);
     }
-    if (!options.final_qualities) element_order = {};  // not needed any more: its memory goes
     report.inverted_before = count_inverted(q);
     // Progress is judged on the elements a move can change: those with a movable vertex.
     std::vector<std::uint8_t> changeable(c.topology.element_count(), 0);
@@ -444,7 +544,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             changeable[e] |= movable[c.topology.elements[e * static_cast<std::size_t>(c.topology.nodes) + j]];
     const SweepQuality start = sweep_quality(q, changeable);
     double last_min = start.changeable_min;
-    if (options.focus > 0) c.offset_below = last_min + options.focus;
+    if (options.focus > 0) c.offset_below = start.changeable_valid_min + options.focus;
     double last_mean = start.mean;
     // active[v]: v or a vertex of its one-ring moved since v was last optimised.
     std::vector<std::atomic<std::uint8_t>> active(mesh.points.size());
@@ -455,6 +555,15 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     const bool fast_ok = options.fast_path && !options.user_metric && options.metric == Metric::MeanRatio &&
                          (c.frame.type == ElementType::Tetrahedron || c.frame.type == ElementType::Triangle);
     const ElementType fast = fast_ok ? c.frame.type : ElementType::Point;
+    // Untangling: vertices with an inverted element, marked before each sweep while any remain.
+    c.box = result_box(mesh.points);
+    UntanglingEvaluator<ResultBox> untangle_prototype(c.frame.type, options.metric, options.user_metric ? &options.user_metric : nullptr,
+                                                 &c.local_length, &c.box);
+    std::vector<std::atomic<std::uint8_t>> tangled(mesh.points.size());
+    bool was_tangled = false;
+    std::size_t inverted_now = report.inverted_before;
+    double min_now = start.min;
+    std::vector<std::vector<MoveRecord>> logs(static_cast<std::size_t>(threads));
     int stalled = 0;
     report.stop_reason = "iteration cap";
     // Focus (after the first sweep): only vertices whose quality is within
@@ -482,12 +591,15 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         };
         // Each colour's vertices inside the focus band; whether one is active is
         // asked when it is reached, as earlier colours may wake it.
+        if (inverted_now > 0 || was_tangled) mark_tangled(c, q, movable, tangled);  // clears them once none remain
+        untangle_prototype.set_floor(min_now);
+        was_tangled = inverted_now > 0;
         std::size_t due_at_start = 0;
         for (std::size_t gi = 0; gi < colors.size(); ++gi) {
             auto& list = candidates[gi];
             list.clear();
             for (std::int32_t v : colors[gi])
-                if (vertex_q[static_cast<std::size_t>(v)] < focus_below) {
+                if (vertex_q[static_cast<std::size_t>(v)] < focus_below || tangled[static_cast<std::size_t>(v)].load(std::memory_order_relaxed)) {
                     list.push_back(v);
                     due_at_start += is_active(v);
                 }
@@ -498,13 +610,16 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         // keeps colours apart (vertices of one colour never read each other).
         // A handful of updates runs on one thread: the result is the same, the barriers cost more than the work.
         const int sweep_threads = due_at_start < 16 ? 1 : threads;
+        for (auto& log : logs) log.clear();  // every thread's, also of threads this sweep does not use
 #pragma omp parallel num_threads(sweep_threads) reduction(+ : updates, moved) reduction(max : max_move)
         {
             GeneralEvaluator eval = prototype;
             FastMeanRatioEvaluator<ElementType::Tetrahedron> fast_tet;
             FastMeanRatioEvaluator<ElementType::Triangle> fast_tri;
             FastSurfaceMeanRatioEvaluator fast_surface;
+            UntanglingEvaluator<ResultBox> untangle = untangle_prototype;
             UpdateScratch scratch;
+            std::vector<MoveRecord>& log = logs[static_cast<std::size_t>(omp_get_thread_num())];
             for (std::size_t gi = 0; gi < colors.size(); ++gi) {
                 // Symmetric sweeps: colours forward, then backward.
                 const auto& group = candidates[sweep % 2 == 1 ? gi : colors.size() - 1 - gi];
@@ -517,17 +632,28 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
                     if (!is_active(v)) continue;
                     active[v].store(0, std::memory_order_relaxed);
                     ++updates;
-                    const double move = fast == ElementType::Tetrahedron ? update_vertex(c, v, fast_tet, scratch)
+                    const MoveRecord before = record_of(c, v);
+                    bool untangling = false;
+                    if (tangled[static_cast<std::size_t>(v)].load(std::memory_order_relaxed)) {
+                        untangle.gather(c.topology, c.mesh.points, v, c.frame.normal, normals(c));
+                        untangling = untangle.inverted_here() > 0;
+                    }
+                    const double move = untangling ? update_vertex(c, v, untangle, scratch)
+                                        : fast == ElementType::Tetrahedron ? update_vertex(c, v, fast_tet, scratch)
                                         : fast == ElementType::Triangle  ? (c.frame.planar ? update_vertex(c, v, fast_tri, scratch)
                                                                                            : update_vertex(c, v, fast_surface, scratch))
                                                                          : update_vertex(c, v, eval, scratch);
                     if (move <= 0) continue;
+                    log.push_back(before);
                     ++moved;
                     moved_flag[v] = 1;
                     max_move = std::max(max_move, move);
                     active[v].store(1, std::memory_order_relaxed);
                     for (std::int32_t w : c.topology.vertex_neighbors.row(v))
-                        if (movable[w]) active[w].store(1, std::memory_order_relaxed);
+                        if (movable[w]) {
+                            active[w].store(1, std::memory_order_relaxed);
+                            if (untangling) tangled[w].store(1, std::memory_order_relaxed);
+                        }
                 }
             }
         }
@@ -552,7 +678,16 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             }
             update_qualities(c, q, dirty_list);
         }
-        const SweepQuality now = sweep_quality(q, changeable);
+        SweepQuality now = sweep_quality(q, changeable);
+        const std::string violation = guard_violation(c, logs, c.box, now.inverted, inverted_now, now.min, min_now);
+        if (!violation.empty()) {
+            for (const auto& log : logs)
+                for (const MoveRecord& r : log) restore(c, r);
+            update_all_qualities(c, q);
+            report.warnings.push_back("result guard: sweep " + std::to_string(sweep) + " undone (" + violation + ")");
+            report.stop_reason = "result guard: " + violation + " (that sweep undone)";
+            break;
+        }
         rec.min_quality = now.min;
         rec.mean_quality = now.mean;
         const double changeable_min = now.changeable_min;
@@ -576,7 +711,8 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
                     }
                 for (std::size_t v : touched) refresh(v), touched_flag[v] = 0;
             }
-            focus_below = changeable_min + options.focus;
+            // Inverted elements are untangled apart from the band: it starts at the valid minimum.
+            focus_below = now.changeable_valid_min + options.focus;
             c.offset_below = focus_below;
         }
         for (std::int32_t e : dirty_list) dirty[static_cast<std::size_t>(e)] = 0;
@@ -589,7 +725,10 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             report.stop_reason = "converged: no vertex moved more than the tolerance";
             break;
         }
-        const bool no_gain = changeable_min <= last_min && rec.mean_quality - last_mean < options.tolerance;
+        const bool no_gain = changeable_min <= last_min && rec.mean_quality - last_mean < options.tolerance &&
+                             now.inverted >= inverted_now;
+        inverted_now = now.inverted;
+        min_now = std::max(min_now, now.min);
         stalled = no_gain ? stalled + 1 : 0;
         last_min = std::max(last_min, changeable_min);
         last_mean = std::max(last_mean, rec.mean_quality);
@@ -599,6 +738,9 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         }
     }
     report.inverted_after = count_inverted(q);
+    for (std::size_t e = 0; e < q.size(); ++e)
+        if (!(q[e] > 0)) report.inverted_elements.push_back(element_order.size() == q.size() ? static_cast<std::size_t>(element_order[e]) : e);
+    std::sort(report.inverted_elements.begin(), report.inverted_elements.end());
     if (options.final_qualities) options.final_qualities(element_order.size() == q.size() ? in_input_order() : std::move(q));
     return report;
 }
@@ -612,7 +754,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     // Work in a cache-friendly vertex order; the caller's numbering is kept.
     const std::vector<std::int32_t> order = spatial_order(mesh.points);
     std::vector<std::int32_t> element_order;
-    Mesh work = renumbered(mesh, order, options.initial_qualities || options.final_qualities ? &element_order : nullptr);
+    Mesh work = renumbered(mesh, order, &element_order);
     OptimizeReport start;
     start.setup_phases.emplace_back("validate_renumber", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     OptimizeReport report = optimize_in_order(work, options, t0, std::move(start), std::move(element_order), order);

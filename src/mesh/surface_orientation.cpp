@@ -1,0 +1,89 @@
+#include "mesh/surface_orientation.hpp"
+
+#include <algorithm>
+#include <unordered_map>
+
+#include "mesh/vec.hpp"
+
+namespace dmo {
+namespace {
+
+// Area-weighted normal (quads: half the cross product of the diagonals).
+Vec3 area_normal(const std::int32_t* el, int nodes, const std::vector<Vec3>& p) {
+    return nodes == 4 ? 0.5 * cross(p[el[2]] - p[el[0]], p[el[3]] - p[el[1]])
+                      : 0.5 * cross(p[el[1]] - p[el[0]], p[el[2]] - p[el[0]]);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> winding_flips(const std::vector<std::int32_t>& elements, int nodes, std::size_t vertex_count) {
+    const std::size_t count = elements.size() / static_cast<std::size_t>(nodes);
+    // Undirected edge -> the (element, direction) of its uses; only edges used exactly twice link elements.
+    struct Use { std::int32_t element = -1; bool forward = false; int uses = 0; std::int32_t other = -1; bool other_forward = false; };
+    std::unordered_map<std::uint64_t, Use> edges;
+    edges.reserve(count * static_cast<std::size_t>(nodes));
+    for (std::size_t e = 0; e < count; ++e)
+        for (int j = 0; j < nodes; ++j) {
+            const std::int32_t a = elements[e * static_cast<std::size_t>(nodes) + static_cast<std::size_t>(j)];
+            const std::int32_t b = elements[e * static_cast<std::size_t>(nodes) + static_cast<std::size_t>((j + 1) % nodes)];
+            const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
+            Use& u = edges[lo * vertex_count + hi];
+            if (u.uses == 0) u.element = static_cast<std::int32_t>(e), u.forward = a < b;
+            else if (u.uses == 1) u.other = static_cast<std::int32_t>(e), u.other_forward = a < b;
+            ++u.uses;
+        }
+    std::vector<std::vector<std::pair<std::int32_t, bool>>> links(count);  // (neighbour, same direction)
+    for (const auto& [key, u] : edges)
+        if (u.uses == 2 && u.element != u.other) {
+            const bool same = u.forward == u.other_forward;
+            links[static_cast<std::size_t>(u.element)].emplace_back(u.other, same);
+            links[static_cast<std::size_t>(u.other)].emplace_back(u.element, same);
+        }
+    std::vector<std::uint8_t> flip(count, 0), seen(count, 0);
+    std::vector<std::int32_t> part, stack;
+    for (std::size_t s = 0; s < count; ++s) {
+        if (seen[s]) continue;
+        part.clear();
+        stack.assign(1, static_cast<std::int32_t>(s));
+        seen[s] = 1;
+        std::size_t flipped = 0;
+        while (!stack.empty()) {
+            const auto e = static_cast<std::size_t>(stack.back());
+            stack.pop_back();
+            part.push_back(static_cast<std::int32_t>(e));
+            flipped += flip[e];
+            for (const auto& [f, same] : links[e]) {
+                const auto fi = static_cast<std::size_t>(f);
+                if (seen[fi]) continue;  // a cycle that cannot be oriented keeps its first assignment
+                seen[fi] = 1;
+                flip[fi] = static_cast<std::uint8_t>(flip[e] ^ static_cast<std::uint8_t>(same));
+                stack.push_back(f);
+            }
+        }
+        if (2 * flipped > part.size())
+            for (std::int32_t e : part) flip[static_cast<std::size_t>(e)] ^= 1;
+    }
+    return flip;
+}
+
+std::vector<Vec3> fold_aware_normals(const std::vector<std::int32_t>& elements, int nodes, const std::vector<Vec3>& points) {
+    const std::size_t count = elements.size() / static_cast<std::size_t>(nodes);
+    std::vector<Vec3> own(count), corner(points.size(), Vec3{0, 0, 0});
+    for (std::size_t e = 0; e < count; ++e) {
+        const std::int32_t* el = &elements[e * static_cast<std::size_t>(nodes)];
+        own[e] = area_normal(el, nodes, points);
+        for (int j = 0; j < nodes; ++j) corner[static_cast<std::size_t>(el[j])] = corner[static_cast<std::size_t>(el[j])] + own[e];
+    }
+    for (Vec3& n : corner) n = norm(n) > 0 ? normalized(n) : Vec3{0, 0, 0};
+    for (std::size_t e = 0; e < count; ++e) {
+        const std::int32_t* el = &elements[e * static_cast<std::size_t>(nodes)];
+        Vec3 reference{0, 0, 0};
+        for (int j = 0; j < nodes; ++j) reference = reference + corner[static_cast<std::size_t>(el[j])];
+        const bool folded = dot(own[e], reference) < 0;
+        own[e] = normalized(own[e]);
+        if (folded) own[e] = -1.0 * own[e];
+    }
+    return own;
+}
+
+}  // namespace dmo
