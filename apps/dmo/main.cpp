@@ -42,17 +42,22 @@ struct IoArgs {
     bool binary = false;
 };
 
-void print_stats(const char* label, const dmo::QualityStats& s, int histogram_rows) {
-    fmt::print("{:<7} min {:.4f}  mean {:.4f}  max {:.4f}  p1 {:.4f}  p5 {:.4f}  inverted {}  ({} elements)\n", label,
+void print_stats(const char* label, const dmo::QualityStats& s, int histogram_rows, std::FILE* to = stdout) {
+    fmt::print(to, "{:<7} min {:.4f}  mean {:.4f}  max {:.4f}  p1 {:.4f}  p5 {:.4f}  inverted {}  ({} elements)\n", label,
                s.min, s.mean, s.max, s.percentiles.at(0).second, s.percentiles.at(1).second, s.inverted, s.count);
     if (histogram_rows <= 0) return;
     const std::size_t peak = *std::max_element(s.histogram.begin(), s.histogram.end());
     const double width = 1.0 / static_cast<double>(s.histogram.size());
     for (std::size_t b = 0; b < s.histogram.size(); ++b) {
         const int bar = peak ? static_cast<int>(40.0 * static_cast<double>(s.histogram[b]) / static_cast<double>(peak)) : 0;
-        fmt::print("  [{:.2f},{:.2f}{} {:>8} {}\n", static_cast<double>(b) * width, static_cast<double>(b + 1) * width,
+        fmt::print(to, "  [{:.2f},{:.2f}{} {:>8} {}\n", static_cast<double>(b) * width, static_cast<double>(b + 1) * width,
                    b + 1 == s.histogram.size() ? "]" : ")", s.histogram[b], std::string(static_cast<std::size_t>(bar), '#'));
     }
+}
+
+// The histogram's bins are printed and reported: a bounded count.
+void check_histogram(int bins) {
+    if (bins < 0 || bins > 10000) throw dmo::OptionError("--histogram must be within [0, 10000] (got " + std::to_string(bins) + ")");
 }
 
 bool same_file(const std::string& a, const std::string& b) {
@@ -92,7 +97,7 @@ std::function<void(int, double, double)> progress_line(bool enabled) {
 
 struct OptimizeArgs {
     IoArgs io;
-    std::string boundary, metric = "mean_ratio", report, surface;
+    std::string boundary = "slide", metric = "mean_ratio", report, surface;
     double surface_tolerance = 0.05, surface_tolerance_diagonal = 5e-4, boundary_tolerance = 0.2,
            boundary_tolerance_diagonal = 1e-3;
     bool no_boundary_offset = false;
@@ -126,6 +131,7 @@ int run_optimize(const OptimizeArgs& a) {
     refuse_overwrite(a.io);
     const dmo::WriteOptions wopt = write_options(a.io);
     if (a.threads < 0) throw dmo::OptionError("--threads must not be negative");
+    check_histogram(a.histogram);
     dmo::cli::use_large_pages(g_argv);
     dmo::Mesh mesh = read_input(a.io, a.threads);
     const auto t0 = std::chrono::steady_clock::now();
@@ -148,9 +154,7 @@ int run_optimize(const OptimizeArgs& a) {
     o.boundary_tolerance_diagonal = a.boundary_tolerance_diagonal;
     o.threads = a.threads;
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);
-    if (a.boundary.empty())
-        o.boundary = dmo::BoundaryMode::Slide;
-    else if (a.boundary == "fixed" || a.boundary == "slide")
+    if (a.boundary == "fixed" || a.boundary == "slide")
         o.boundary = a.boundary == "fixed" ? dmo::BoundaryMode::Fixed : dmo::BoundaryMode::Slide;
     else
         throw dmo::OptionError("--boundary must be 'fixed' or 'slide' (got '" + a.boundary + "')");
@@ -169,7 +173,13 @@ int run_optimize(const OptimizeArgs& a) {
     std::vector<double> q_after;
     if (own_final) o.final_qualities = [&](std::vector<double> q) { q_after = std::move(q); };
     const std::vector<dmo::Vec3> input_points = mesh.points;  // for the geometry report (not a whole copy)
-    const dmo::OptimizeReport r = dmo::optimize(mesh, o);
+    const dmo::OptimizeReport r = [&] {
+        try {
+            return dmo::optimize(mesh, o);
+        } catch (const dmo::InputError& e) {
+            throw dmo::InputError(a.io.input + ": " + e.what());  // name the file
+        }
+    }();
     if (!own_final || q_after.size() != mesh.count_of(frame.type)) q_after = dmo::element_qualities(mesh, frame, o.metric);
     // timing.seconds: everything between reading the input and writing the output.
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -189,29 +199,34 @@ int run_optimize(const OptimizeArgs& a) {
                  report_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_end).count();
 
     if (!a.quiet) {
+        std::FILE* info = a.io.output == "-" ? stderr : stdout;  // the mesh itself may go to standard output
         for (const std::string& warning : r.warnings) fmt::print(stderr, "warning: {}\n", warning);
         const dmo::VertexCounts& vc = r.vertices;
-        fmt::print("{}: {} vertices ({} interior, {} on the boundary curve, {} on the surface, {} on feature curves, "
+        fmt::print(info, "{}: {} vertices ({} interior, {} on the boundary curve, {} on the surface, {} on feature curves, "
                    "{} corners, {} fixed), {} {} elements\n",
                    a.io.input, mesh.points.size(), vc.interior, vc.boundary_sliding, vc.surface, vc.feature, vc.corners,
                    vc.fixed + vc.user_fixed + vc.non_manifold, q_after.size(), dmo::element_type_name(frame.type));
-        fmt::print("metric: {}\n", dmo::metric_definition(o.metric));
-        print_stats("before", before, 0);
-        print_stats("after", after, 0);
-        fmt::print("{} sweeps ({}), {} vertex updates in {:.3f} s ({:.0f} updates/s), {} threads\n", r.iterations,
+        fmt::print(info, "metric: {}\n", dmo::metric_definition(o.metric));
+        print_stats("before", before, 0, info);
+        print_stats("after", after, 0, info);
+        fmt::print(info, "{} sweeps ({}), {} vertex updates in {:.3f} s ({:.0f} updates/s), {} threads\n", r.iterations,
                    r.stop_reason, r.vertex_updates, seconds,
                    seconds > 0 ? static_cast<double>(r.vertex_updates) / seconds : 0.0, r.threads);
-        fmt::print("geometry: Hausdorff distance {:.3g}, mean distance {:.3g} (of the bounding-box diagonal)",
+        fmt::print(info, "geometry: Hausdorff distance {:.3g}, mean distance {:.3g} (of the bounding-box diagonal)",
                    geometry.hausdorff_relative(), geometry.mean_relative());
         if (geometry.relative_volume)
-            fmt::print(", {} change {:+.4f} %", frame.planar ? "area" : "volume", 100.0 * (*geometry.relative_volume - 1.0));
-        fmt::print("\nwrote {}\n", a.io.output);
+            fmt::print(info, ", {} change {:+.4f} %", frame.planar ? "area" : "volume", 100.0 * (*geometry.relative_volume - 1.0));
+        fmt::print(info, "\nwrote {}\n", a.io.output == "-" ? "standard output" : a.io.output);
     }
-    if (r.inverted_before > 0 || r.inverted_after > 0) {
-        const std::vector<std::size_t> ids = dmo::cli::remaining_ids(r);
+    // What the output holds (surfaces: measured on the output, which the optimizer's own measure against
+    // the input's orientation may not match in the last folded elements): the summary, list and exit status agree.
+    std::vector<std::size_t> ids;
+    for (std::size_t e = 0; e < q_after.size(); ++e)
+        if (!(q_after[e] > 0)) ids.push_back(e + 1);
+    if (before.inverted > 0 || !ids.empty()) {
         if (!a.quiet || !ids.empty())
             fmt::print(stderr, "{}: {} of {} inverted elements untangled", a.io.input,
-                       r.inverted_before > r.inverted_after ? r.inverted_before - r.inverted_after : 0, r.inverted_before);
+                       before.inverted > ids.size() ? before.inverted - ids.size() : 0, before.inverted);
         if (!ids.empty()) {
             fmt::print(stderr, "; {} remain{} (file ids of {} elements):", ids.size(), ids.size() == 1 ? "s" : "",
                        dmo::element_type_name(frame.type));
@@ -229,6 +244,10 @@ int run_optimize(const OptimizeArgs& a) {
         j["before"] = dmo::cli::to_json(before);
         j["after"] = dmo::cli::to_json(after);
         j["options"] = dmo::cli::to_json(o);
+        j["inverted"] = {{"before", before.inverted},
+                         {"after", ids.size()},
+                         {"untangled", before.inverted > ids.size() ? before.inverted - ids.size() : 0},
+                         {"remaining_elements", ids}};  // 1-based file ids of the optimised element type
         j["geometry"] = {{"hausdorff_relative", geometry.hausdorff_relative()},
                          {"mean_distance_relative", geometry.mean_relative()},
                          {"max_vertex_move_relative", geometry.diagonal > 0 ? geometry.max_vertex_move / geometry.diagonal : 0.0},
@@ -257,7 +276,7 @@ int run_optimize(const OptimizeArgs& a) {
         const std::string text = j.dump(2) + "\n";
         dmo::write_text_atomically(a.report, text);
     }
-    return r.inverted_after > 0 ? kExitInverted : 0;
+    return ids.empty() ? 0 : kExitInverted;
 }
 
 }  // namespace
@@ -271,6 +290,8 @@ struct QualityArgs {
 };
 
 int run_quality(const QualityArgs& a) {
+    check_histogram(a.histogram);
+    if (a.worst < 0) throw dmo::OptionError("--worst must not be negative (got " + std::to_string(a.worst) + ")");
     const dmo::Mesh mesh = dmo::read_mesh(a.input, dmo::parse_format(a.format));
     const dmo::Metric metric = dmo::parse_metric(a.metric);
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);

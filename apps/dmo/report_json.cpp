@@ -50,12 +50,6 @@ nlohmann::json setup_phases_json(const OptimizeReport& r) {
 }
 }  // namespace
 
-std::vector<std::size_t> remaining_ids(const OptimizeReport& r) {
-    std::vector<std::size_t> ids(r.inverted_elements);
-    for (std::size_t& id : ids) ++id;  // file ids are 1-based
-    return ids;
-}
-
 nlohmann::json to_json(const OptimizeReport& r) {
     nlohmann::json history = nlohmann::json::array();
     for (const SweepRecord& s : r.history)
@@ -82,11 +76,6 @@ nlohmann::json to_json(const OptimizeReport& r) {
               {"corners", v.corners},
               {"non_manifold", v.non_manifold},
               {"user_fixed", v.user_fixed}}},
-            {"inverted",
-             {{"before", r.inverted_before},
-              {"after", r.inverted_after},
-              {"untangled", r.inverted_before > r.inverted_after ? r.inverted_before - r.inverted_after : 0},
-              {"remaining_elements", remaining_ids(r)}}},
             {"history", history},
             {"warnings", r.warnings}};
 }

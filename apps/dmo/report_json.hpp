@@ -11,7 +11,5 @@ namespace dmo::cli {
 nlohmann::json to_json(const QualityStats& stats);
 nlohmann::json to_json(const OptimizeOptions& options);
 nlohmann::json to_json(const OptimizeReport& report);
-/// The output's inverted elements as 1-based file ids (of the optimised element type).
-std::vector<std::size_t> remaining_ids(const OptimizeReport& report);
 
 }  // namespace dmo::cli

@@ -82,8 +82,9 @@ GivenSurface GivenSurface::parse(const std::string& spec) {
                 std::size_t used = 0;
                 v.push_back(std::stod(item, &used));
                 if (used != item.size()) throw std::invalid_argument(item);
+                if (!std::isfinite(v.back()) || std::abs(v.back()) > 1e100) throw std::invalid_argument(item);
             } catch (const std::exception&) {
-                throw OptionError("--surface '" + spec + "': '" + item + "' is not a number");
+                throw OptionError("--surface '" + spec + "': '" + item + "' is not a finite number of magnitude at most 1e100");
             }
         }
     }

@@ -1,10 +1,12 @@
 // Format dispatch, content sniffing for shared extensions, and atomic output.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <sstream>
 
@@ -22,9 +24,17 @@ std::string lower(std::string s) {
 
 std::string extension(const std::string& path) { return lower(std::filesystem::path(path).extension().string()); }
 
+// The most a stream that is not a regular file (a pipe) may hold: a device
+// such as /dev/zero would otherwise be read until memory runs out.
+constexpr std::uintmax_t kMaxStreamBytes = std::uintmax_t{4} << 30;
+
 std::string slurp(const std::string& path) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(status)) throw InputError(path + ": is a directory, not a mesh file");
+    if (std::filesystem::is_character_file(status) || std::filesystem::is_block_file(status) ||
+        std::filesystem::is_socket(status))
+        throw InputError(path + ": is a device or socket, not a mesh file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open for reading");
     // A regular file is read into a buffer of its size in one go (a stream
@@ -42,10 +52,15 @@ std::string slurp(const std::string& path) {
         rest << in.rdbuf();
         return data + rest.str();
     }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
+    std::string data;
+    std::array<char, 1 << 16> chunk{};
+    while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+        data.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+        if (data.size() > kMaxStreamBytes)
+            throw InputError(path + ": a stream of more than 4 GiB (the limit for input that is not a regular file)");
+    }
     if (in.bad()) throw InputError(path + ": read error");
-    return buffer.str();
+    return data;
 }
 
 // JIGSAW .msh files start with "# ..." comments and "MSHID=", Gmsh ones with "$MeshFormat".
@@ -147,11 +162,47 @@ Mesh read_mesh(const std::string& path, Format format) {
 
 namespace {
 
+// The file a chain of symbolic links ends at (which may not exist yet), or `path` itself.
+std::filesystem::path link_target(const std::filesystem::path& path) {
+    std::filesystem::path p = path;
+    std::error_code ec;
+    for (int hops = 0; hops < 40 && std::filesystem::is_symlink(p, ec); ++hops) {
+        const std::filesystem::path next = std::filesystem::read_symlink(p, ec);
+        if (ec) break;
+        p = next.is_absolute() ? next : p.parent_path() / next;
+    }
+    return p;
+}
+
+// Writes in place: standard output ("-"), or a path that exists and is not a
+// regular file (a named pipe, a device), which a rename would replace.
+template <class Produce>
+bool write_in_place(const std::string& path, Produce&& produce) {
+    if (path == "-") {
+        produce(std::cout);
+        std::cout.flush();
+        if (!std::cout) throw OutputError("standard output: write failed");
+        return true;
+    }
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);  // follows symbolic links
+    if (ec || !std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return false;
+    if (std::filesystem::is_directory(status)) throw OutputError(path + ": is a directory");
+    std::ofstream out(path, std::ios::binary);
+    if (!out) throw OutputError(path + ": cannot open for writing");
+    produce(out);
+    out.flush();
+    if (!out) throw OutputError(path + ": write failed");
+    return true;
+}
+
 // Writes through `produce` into a sibling temporary file, then renames it over
-// `path`, so readers never see a partial file and a failure leaves none.
+// `path` (the file a symbolic link names, not the link), so readers never see
+// a partial file and a failure leaves none. Not regular files: in place.
 template <class Produce>
 void write_atomically(const std::string& path, Produce&& produce) {
-    const std::filesystem::path target(path);
+    if (write_in_place(path, produce)) return;
+    const std::filesystem::path target = link_target(path);
     const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     std::random_device rd;
     const std::filesystem::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
@@ -180,7 +231,11 @@ void write_text_atomically(const std::string& path, const std::string& text) {
 }
 
 void write_mesh(const std::string& path, const Mesh& mesh, Format format, const WriteOptions& options) {
+    if (format == Format::Auto && path == "-")
+        throw OptionError("standard output (-) has no extension: name the format with --output-format");
     if (format == Format::Auto) format = format_from_extension(path);
+    if (format == Format::TetGen && path == "-")
+        throw OptionError("TetGen output is two files (.node, .ele): it cannot go to standard output");
     if (format == Format::TetGen) {
         const std::string base = tetgen_base(path);
         // Both parts are produced in memory first so a failure leaves neither.

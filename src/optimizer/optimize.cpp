@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <sstream>
 #include <type_traits>
 
 #include "dmo/error.hpp"
@@ -33,22 +34,37 @@
 namespace dmo {
 namespace {
 
+std::string fmt_number(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+// A finite value within [lo, hi], or an OptionError naming the option.
+void check_range(const char* name, double value, double lo, double hi) {
+    if (!(value >= lo && value <= hi))  // NaN fails
+        throw OptionError(std::string(name) + " must be within [" + fmt_number(lo) + ", " + fmt_number(hi) + "] (got " +
+                          fmt_number(value) + ")");
+}
+
 void check_options(const OptimizeOptions& o) {
+    check_range("iterations", o.max_iterations, 0, 1e6);
+    check_range("depth", o.depth, 0, 30);  // the grid is below rounding long before
+    check_range("initial scale", o.initial_scale, 1e-6, 10);
+    check_range("tolerance", o.tolerance, 0, 1e3);
+    check_range("stall sweeps", o.stall_sweeps, 1, 1e6);
+    check_range("min improvement", o.min_improvement, 0, 1e3);
+    check_range("focus", o.focus, 0, 1e3);
+    check_range("min feature edges", o.min_feature_edges, 0, 1e9);
+    check_range("threads", o.threads, 0, 4096);
+    check_range("max recenters", o.max_recenters, 0, 1000);
+    check_range("surface tolerance", o.surface_tolerance, 1e-12, 1e3);
+    check_range("surface tolerance (diagonal)", o.surface_tolerance_diagonal, 1e-15, 1e3);
+    check_range("boundary tolerance", o.boundary_tolerance, 1e-12, 1e3);
+    check_range("boundary tolerance (diagonal)", o.boundary_tolerance_diagonal, 1e-15, 1e3);
     if (o.grid < 3) throw OptionError("grid must be at least 3 candidates per axis (got " + std::to_string(o.grid) + ")");
     if (o.grid > 64) throw OptionError("grid must be at most 64 candidates per axis (got " + std::to_string(o.grid) + ")");
-    if (o.depth < 0) throw OptionError("depth must not be negative (got " + std::to_string(o.depth) + ")");
-    if (!(o.initial_scale > 0) || !std::isfinite(o.initial_scale)) throw OptionError("initial scale must be positive");
-    if (o.max_iterations < 0) throw OptionError("iterations must not be negative");
-    if (!(o.tolerance >= 0)) throw OptionError("tolerance must not be negative");
-    if (!(o.min_improvement >= 0)) throw OptionError("min improvement must not be negative (got " + std::to_string(o.min_improvement) + ")");
-    if (std::isnan(o.focus)) throw OptionError("focus must be a number");
     if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) throw OptionError("feature angle must be within [0, 180] degrees");
-    if (o.threads < 0) throw OptionError("threads must not be negative");
-    if (o.max_recenters < 0) throw OptionError("max_recenters must not be negative");
-    if (!(o.surface_tolerance > 0)) throw OptionError("surface tolerance must be positive");
-    if (!(o.surface_tolerance_diagonal > 0)) throw OptionError("surface tolerance (diagonal) must be positive");
-    if (!(o.boundary_tolerance > 0)) throw OptionError("boundary tolerance must be positive");
-    if (!(o.boundary_tolerance_diagonal > 0)) throw OptionError("boundary tolerance (diagonal) must be positive");
 }
 
 // Orthonormal in-plane axes with e1 x e2 = n; exact for axis-aligned planes.
@@ -205,9 +221,12 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
     const VertexRole role = c.roles.role[v];
     // The fast tet evaluator does not use the reference normal (no need to estimate one for it).
     constexpr bool normal_free = std::is_same_v<Evaluator, FastMeanRatioEvaluator<ElementType::Tetrahedron>>;
+    constexpr bool untangling = std::is_same_v<Evaluator, UntanglingEvaluator<ResultBox>>;
     if (role == VertexRole::Surface && !c.options.surface) {
-        c.guard->prepare(v, c.mesh.points, u.fan);
-        const EstimatedSurfaceSpace space = estimated_surface_space(c, v, u.fan);
+        c.guard->prepare(v, c.mesh.points, u.fan, untangling && c.topology.type != ElementType::Tetrahedron);
+        EstimatedSurfaceSpace space = estimated_surface_space(c, v, u.fan);
+        // Unfolding a folded-over face leaves the (folded) input surface there by design.
+        if (untangling && c.topology.type != ElementType::Tetrahedron) space.guard = nullptr;
         eval.gather(c.topology, c.mesh.points, v,
                     normal_free ? c.frame.normal : c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
@@ -251,7 +270,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
         space.vertex = v;
         SearchResult<1> r;
         if (role == VertexRole::Feature) {
-            c.guard->prepare(v, c.mesh.points, u.fan);
+            c.guard->prepare(v, c.mesh.points, u.fan, untangling && c.topology.type != ElementType::Tetrahedron);
             eval.gather(c.topology, c.mesh.points, v, c.model->frame(v).normal, normals(c));
             r = search_vertex(space, eval, c.search, scratch);
         } else {
@@ -435,6 +454,16 @@ void check_mesh(const Mesh& mesh, const MeshFrame& frame, const OptimizeOptions&
         throw OptionError("a given surface applies to surface meshes only (this mesh is " +
                           std::string(frame.planar ? "planar" : "tetrahedral") + ")");
     (void)mesh;
+}
+
+// Element volumes multiply three coordinate differences: (2e100)^3 is still finite.
+void check_magnitudes(const Mesh& mesh) {
+    constexpr double kMaxCoordinate = 1e100;
+    for (std::size_t i = 0; i < mesh.points.size(); ++i)
+        for (double x : mesh.points[i])
+            if (!(std::abs(x) <= kMaxCoordinate))
+                throw InputError("vertex " + std::to_string(i + 1) + " has a coordinate of magnitude above 1e100 " +
+                                 "(element volumes, products of three coordinates, would overflow)");
 }
 
 // Records the set-up phase by phase (report.setup_phases).
@@ -751,6 +780,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     check_options(options);
     validate(mesh, "mesh");
+    check_magnitudes(mesh);
     // Work in a cache-friendly vertex order; the caller's numbering is kept.
     const std::vector<std::int32_t> order = spatial_order(mesh.points);
     std::vector<std::int32_t> element_order;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dmo/error.hpp"
+#include "mesh/surface_orientation.hpp"
 #include "mesh/vec.hpp"
 #include "parallel/thread_count.hpp"
 #include "surface/surface_model.hpp"
@@ -196,6 +197,9 @@ void SurfaceModel::detect_features(const SurfaceModelOptions& options, const std
         edge_feature_[static_cast<std::size_t>(e)] = 1;
     }
     const double cos_limit = std::cos(options.feature_angle * std::numbers::pi / 180.0);
+    // A folded-over face is judged by its unfolded orientation: the fold is an
+    // error to untangle, not a crease to keep.
+    const std::vector<Vec3> unfolded = fold_aware_normals(oriented_, 3, points_);
     for (std::size_t e = 0; e < ne; ++e) {
         const auto ef = edge_faces_.row(e);
         if (ef.size() == 1) {
@@ -214,7 +218,8 @@ void SurfaceModel::detect_features(const SurfaceModelOptions& options, const std
                 continue;
             }
             const Vec3 &n0 = face_unit_[f0], &n1 = face_unit_[f1];
-            if (norm2(n0) > 0 && norm2(n1) > 0 && dot(n0, n1) < cos_limit) edge_feature_[e] = 1;
+            const double sign = (dot(unfolded[f0], n0) < 0) == (dot(unfolded[f1], n1) < 0) ? 1.0 : -1.0;
+            if (norm2(n0) > 0 && norm2(n1) > 0 && sign * dot(n0, n1) < cos_limit) edge_feature_[e] = 1;
         }
     }
     feature_edges_.clear();

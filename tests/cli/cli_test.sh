@@ -115,13 +115,80 @@ PY
 done
 check convert 0 "$DMO" convert "$DATA/cube_tet.msh" "$T/c.mesh"
 
+# Every invalid value: exit 2 and a message naming the option.
+H="$DATA/hemisphere.off"
+for bad in "--focus -1:focus" "--stall-sweeps -1:stall sweeps" "--min-feature-edges -1:min feature edges" \
+           "--histogram -1:--histogram" "--histogram 1000000000:--histogram" "--boundary=:--boundary" \
+           "--depth 1000:depth" "--tolerance nan:tolerance" \
+           "--iterations -1:iterations" "--threads -2:threads" "--surface-tolerance 0:surface tolerance"; do
+    args="${bad%:*}"; word="${bad##*:}"
+    # shellcheck disable=SC2086
+    check "invalid $args" 2 "$DMO" optimize "$H" -o "$T/v.off" $args
+    grep -qF -- "$word" "$T/err.txt" || { echo "FAIL invalid $args: message does not name '$word'"; fails=$((fails + 1)); }
+done
+check invalid-surface-nan 2 "$DMO" optimize "$H" -o "$T/v.off" --surface sphere:nan,0,0,1
+grep -qF "not a finite number" "$T/err.txt" || { echo "FAIL invalid-surface-nan: message"; fails=$((fails + 1)); }
+check invalid-quality-histogram 2 "$DMO" quality "$H" --histogram -1
+
+# Non-finite and overflowing coordinates, devices as input: exit 3 naming the file.
+printf 'OFF\n3 1 0\n0 0 0\n1e308 0 0\n0 1 0\n3 0 1 2\n' >"$T/huge.off"
+check huge-coordinate 3 "$DMO" optimize "$T/huge.off" -o "$T/h.off"
+grep -qF "huge.off" "$T/err.txt" || { echo "FAIL huge-coordinate: file not named"; fails=$((fails + 1)); }
+check device-input 3 timeout 20 "$DMO" optimize /dev/zero --format off -o "$T/z.off"
+
+# Folded inputs: the centre of a 3x3 grid mirrored out of its ring is untangled
+# (exit 0); a folded triangle whose vertices are all fixed stays and is listed (exit 5).
+cat >"$T/fold.off" <<'MESH'
+OFF
+9 8 0
+0 0 0
+1 0 0
+2 0 0
+0 1 0
+2.6 1.3 0
+2 1 0
+0 2 0
+1 2 0
+2 2 0
+3 0 1 4
+3 0 4 3
+3 1 2 5
+3 1 5 4
+3 3 4 7
+3 3 7 6
+3 4 5 8
+3 4 8 7
+MESH
+check folded-untangled 0 "$DMO" optimize "$T/fold.off" -o "$T/unfold.off" --boundary fixed --report "$T/fold.json"
+python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['inverted']; assert r['before']>0 and r['after']==0 and r['untangled']==r['before'], r" "$T/fold.json" \
+    && echo "ok   folded-report" || { echo "FAIL folded-report"; fails=$((fails + 1)); }
+printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n-0.5 -0.5 0\n3 0 1 2\n3 0 2 3\n' >"$T/stuck.off"
+check folded-stuck 5 "$DMO" optimize "$T/stuck.off" -o "$T/stuck_out.off" --boundary fixed
+grep -q "remain" "$T/err.txt" || { echo "FAIL folded-stuck: remaining elements not listed"; fails=$((fails + 1)); }
+[ -e "$T/stuck_out.off" ] || { echo "FAIL folded-stuck: no output"; fails=$((fails + 1)); }
+
+# Outputs that are not regular files are written in place: standard output,
+# a named pipe (stays a pipe), a symbolic link (stays a link, its target written).
+check stdout-output 0 "$DMO" convert "$H" - --output-format off
+head -1 "$T/out.txt" | grep -q OFF || { echo "FAIL stdout-output: no mesh on standard output"; fails=$((fails + 1)); }
+check stdout-needs-format 2 "$DMO" convert "$H" -
+mkfifo "$T/pipe"
+cat "$T/pipe" >"$T/from_pipe.off" &
+reader=$!
+check pipe-output 0 "$DMO" optimize "$H" -o "$T/pipe" --output-format off -q
+wait "$reader"
+[ -p "$T/pipe" ] && [ -s "$T/from_pipe.off" ] && echo "ok   pipe-kept" || { echo "FAIL pipe-output: pipe replaced or empty"; fails=$((fails + 1)); }
+ln -s "$T/link_target.off" "$T/link.off"
+check symlink-output 0 "$DMO" convert "$H" "$T/link.off"
+[ -L "$T/link.off" ] && [ -s "$T/link_target.off" ] && echo "ok   symlink-kept" || { echo "FAIL symlink-output"; fails=$((fails + 1)); }
+
 # Every malformed input: exit 3, a message naming the file, no output, no crash.
 for bad in "$ROOT"/tests/data/bad/*; do
     name=$(basename "$bad")
     case "$name" in *.ele) continue ;; esac
     timeout 20 "$DMO" convert "$bad" "$T/bad_out.vtk" >/dev/null 2>"$T/err.txt"
     rc=$?
-    if [ "$rc" -ne 3 ] || [ -e "$T/bad_out.vtk" ] || ! grep -q "$name\|error" "$T/err.txt"; then
+    if [ "$rc" -ne 3 ] || [ -e "$T/bad_out.vtk" ] || ! grep -qF "${name%.*}" "$T/err.txt"; then  # TetGen: .node or .ele
         echo "FAIL bad-input $name: exit $rc"; cat "$T/err.txt"; fails=$((fails + 1)); rm -f "$T/bad_out.vtk"
     fi
 done
