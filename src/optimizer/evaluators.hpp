@@ -12,7 +12,10 @@
 namespace dmo {
 
 /// Works with any built-in metric or user callable: copies each incident
-/// element, substitutes the candidate, and calls the metric on it.
+/// element, substitutes the candidate, and calls the metric on it. Elements
+/// are visited worst first (at the vertex's stored position), and a candidate
+/// stops as soon as one of them is below the value it must beat: most
+/// candidates are rejected by their first element.
 class GeneralEvaluator {
 public:
     GeneralEvaluator(ElementType type, Metric metric, const UserMetric* user) : type_(type), metric_(metric), user_(user) {
@@ -36,34 +39,51 @@ public:
                 if (nodes[j] == v) slot_.push_back(j);
             }
         }
+        order_.resize(slot_.size());
+        std::vector<double>& start = start_;
+        start.resize(slot_.size());
+        for (std::size_t e = 0; e < slot_.size(); ++e) order_[e] = e, start[e] = element_at(e, current_);
+        std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return start[a] < start[b]; });
     }
 
-    double at(const Vec3& x) {
+    /// The vertex quality at x; stops at the first element at or below `beat`
+    /// (then the value returned is at or below it too).
+    double at(const Vec3& x, double beat = -std::numeric_limits<double>::infinity()) const {
         double q = std::numeric_limits<double>::infinity();
-        const std::size_t count = slot_.size();
-        for (std::size_t e = 0; e < count; ++e) {
-            Vec3 p[4];
-            std::copy_n(&pts_[e * nodes_], nodes_, p);
-            p[slot_[e]] = x;
-            const std::span<const Vec3> view(p, static_cast<std::size_t>(nodes_));
-            const Vec3& n = normals_[e];
-            q = std::min(q, user_ && *user_ ? (*user_)(type_, view, n) : element_quality(metric_, type_, view, n));
+        for (std::size_t e : order_) {
+            q = std::min(q, element_at(e, x));
+            if (q <= beat) break;  // NaN compares false: evaluated on
         }
         return q;
     }
 
-    double current() { return at(current_); }
+    double current() const { return at(current_); }
     /// The metric value of a comparable score.
     double to_quality(double s) const { return s; }
     double exact(const Vec3& x) { return at(x); }
-    /// Exact values for every candidate (the floor is not used: the general
-    /// path is the reference), so a winner need not be evaluated again.
+    /// A candidate below `floor`, or (with `only_best`) not above an earlier
+    /// one, is reported with a value at or below that bound; the others, the
+    /// winner among them, exactly, so a winner need not be evaluated again.
     static constexpr bool kExactBatch = true;
-    void batch(const Vec3* xs, int count, double* out, double /*floor*/ = 0, bool /*only_best*/ = false) {
-        for (int i = 0; i < count; ++i) out[i] = at(xs[i]);
+    void batch(const Vec3* xs, int count, double* out, double floor = -std::numeric_limits<double>::infinity(),
+               bool only_best = false) const {
+        double beat = floor;
+        for (int i = 0; i < count; ++i) {
+            out[i] = at(xs[i], beat);
+            if (only_best && out[i] > beat) beat = out[i];
+        }
     }
 
 private:
+    double element_at(std::size_t e, const Vec3& x) const {
+        Vec3 p[4];
+        std::copy_n(&pts_[e * static_cast<std::size_t>(nodes_)], nodes_, p);
+        p[slot_[e]] = x;
+        const std::span<const Vec3> view(p, static_cast<std::size_t>(nodes_));
+        const Vec3& n = normals_[e];
+        return user_ && *user_ ? (*user_)(type_, view, n) : element_quality(metric_, type_, view, n);
+    }
+
     ElementType type_;
     Metric metric_;
     const UserMetric* user_;
@@ -72,6 +92,8 @@ private:
     Vec3 current_{};
     std::vector<Vec3> pts_;
     std::vector<int> slot_;
+    std::vector<std::size_t> order_;  ///< elements, worst at the stored position first
+    std::vector<double> start_;
 };
 
 }  // namespace dmo

@@ -125,6 +125,9 @@ struct Context {
 
 
 
+// The share of the distance tolerances the surface guard checks its sample points against.
+constexpr double kGuardBudget = 1.0 / 3.0;
+
 // Candidate grids span at most this many times a vertex's input one-ring reach.
 constexpr double kReach = 2.0;
 
@@ -508,8 +511,11 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         clock.lap("surface_model");
         const double tolerance = sliding_tets ? options.boundary_tolerance : options.surface_tolerance;
         const double diagonal = sliding_tets ? options.boundary_tolerance_diagonal : options.surface_tolerance_diagonal;
-        c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), tolerance,
-                                                 diagonal * bounding_diagonal(mesh.points), options.threads);
+        // The guard checks sample points (vertices, edge midpoints, centroids, input vertices); points
+        // between them deviate further (up to about 2.4 times where a flat triangle spans a shallow crease), so it checks against
+        // part of the bound: the whole surfaces, densely measured, stay within the tolerance.
+        c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), kGuardBudget * tolerance,
+                                                 kGuardBudget * diagonal * bounding_diagonal(mesh.points), options.threads);
         clock.lap("surface_guard");
         if (surface_mesh) orient_like_model(c.topology, *c.model);
         assign_surface_roles(c.topology, *c.model, options.boundary == BoundaryMode::Fixed, c.roles);
@@ -544,7 +550,15 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         c.input_reach[v] = reach;
     }
     clock.lap("local_lengths");
-    const auto colors = color_vertices(c.topology.vertex_neighbors, movable);
+    // The surface guard reads a guarded vertex's two-ring: no vertex there may move at the same time.
+    std::vector<std::uint8_t> reads_two_ring;
+    if (c.guard) {
+        reads_two_ring.assign(mesh.points.size(), 0);
+        for (std::size_t v = 0; v < reads_two_ring.size(); ++v)
+            reads_two_ring[v] = movable[v] && ((c.roles.role[v] == VertexRole::Surface && !options.surface) ||
+                                               c.roles.role[v] == VertexRole::Feature);
+    }
+    const auto colors = color_vertices(c.topology.vertex_neighbors, movable, reads_two_ring);
     clock.lap("coloring");
     report.colors = static_cast<int>(colors.size());
     const int threads = resolve_threads(options.threads);
