@@ -12,9 +12,10 @@ option(DMO_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(DMO_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(DMO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DMO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DMO_TSAN "Build with ThreadSanitizer (clang with LLVM's OpenMP; run with its Archer tool: scripts/tsan.sh)" OFF)
 option(DMO_MIMALLOC "Link the dmo tool with mimalloc when found (faster set-up: fewer page faults)" ON)
 option(DMO_NATIVE "Optimise for the build machine's CPU (-march=native: wider SIMD for the candidate batches)" OFF)
-option(DMO_BUILD_PYTHON "Build the Python bindings when pybind11 is found (not with DMO_SANITIZE or DMO_BUILD_FUZZ)" ON)
+option(DMO_BUILD_PYTHON "Build the Python bindings when pybind11 is found (not with DMO_SANITIZE, DMO_TSAN or DMO_BUILD_FUZZ)" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -33,6 +34,11 @@ endif()
 if(DMO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(DMO_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(DMO_NATIVE)
@@ -62,7 +68,7 @@ endif()
 # module links the static library, which must then be position independent.
 # Sanitizer and fuzzer builds are skipped: an instrumented library cannot be
 # loaded into an uninstrumented python3.
-if(DMO_BUILD_PYTHON AND (DMO_SANITIZE OR DMO_BUILD_FUZZ))
+if(DMO_BUILD_PYTHON AND (DMO_SANITIZE OR DMO_TSAN OR DMO_BUILD_FUZZ))
   message(STATUS "Python bindings skipped in sanitizer and fuzzer builds")
 elseif(DMO_BUILD_PYTHON)
   # Build for the system interpreter (it has Debian's python3-numpy), not for

@@ -99,14 +99,17 @@ void bind_optimize(py::module_& m) {
 optimize(mesh, options=None, **values): `options` is a dmo.OptimizeOptions or
 a dict, and keyword arguments override its fields, e.g.
 optimize(mesh, boundary="fixed", threads=1). Connectivity, element order and
-tags are kept; the minimum quality never decreases and no element is
-inverted. The GIL is released while it runs; Ctrl-C stops it after the
+tags are kept; the minimum quality never decreases, the number of inverted
+elements never rises, and inverted (folded) elements are untangled where
+their vertices may move. The GIL is released while it runs; Ctrl-C stops it after the
 current sweep, leaving the mesh unchanged.
 
 Returns the report as a dict: iterations, vertex_updates, seconds,
 setup_seconds, setup_phases ({phase: seconds}), colors, threads, stop_reason,
 vertices (counts by role: interior, boundary_sliding, surface, feature, fixed,
-corners, non_manifold, user_fixed), inverted_before, inverted_after, history
+corners, non_manifold, user_fixed), inverted_before, inverted_after,
+inverted_elements (0-based indices, in input order, of the elements still
+inverted), history
 (one dict per sweep: sweep, min_quality, mean_quality, updates, moved,
 max_relative_move, seconds) and warnings.)doc");
 }

@@ -114,13 +114,13 @@ void bind_fields(py::class_<Options>& cls) {
         "'fixed': boundary vertices never move.");
     option_names().emplace_back("boundary");
     field(cls, "surface_tolerance", &Options::surface_tolerance,
-          "Surface meshes: allowed distance from the input surface, fraction of the local edge length (default 0.05).");
+          "Surface meshes: allowed distance from the input surface, fraction of the local edge length (default 0.15; both ways, densely measured).");
     field(cls, "surface_tolerance_diagonal", &Options::surface_tolerance_diagonal,
-          "... and fraction of the bounding-box diagonal (default 5e-4).");
+          "... and fraction of the bounding-box diagonal (default 1.5e-3).");
     field(cls, "boundary_tolerance", &Options::boundary_tolerance,
-          "Tet meshes with sliding boundaries: the same bound for the boundary surface (default 0.2).");
+          "Tet meshes with sliding boundaries: the same bound for the boundary surface (default 0.6).");
     field(cls, "boundary_tolerance_diagonal", &Options::boundary_tolerance_diagonal,
-          "... and fraction of the bounding-box diagonal (default 1e-3).");
+          "... and fraction of the bounding-box diagonal (default 3e-3).");
     field(cls, "boundary_offset", &Options::boundary_offset,
           "Tet boundaries: also search along the surface normal within the boundary tolerance; "
           "False keeps flat faces exactly flat (default True).");

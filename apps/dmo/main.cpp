@@ -98,8 +98,8 @@ std::function<void(int, double, double)> progress_line(bool enabled) {
 struct OptimizeArgs {
     IoArgs io;
     std::string boundary = "slide", metric = "mean_ratio", report, surface;
-    double surface_tolerance = 0.05, surface_tolerance_diagonal = 5e-4, boundary_tolerance = 0.2,
-           boundary_tolerance_diagonal = 1e-3;
+    double surface_tolerance = 0.15, surface_tolerance_diagonal = 1.5e-3, boundary_tolerance = 0.6,
+           boundary_tolerance_diagonal = 3e-3;
     bool no_boundary_offset = false;
     int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 3, max_recenters = 4;
     double tolerance = 1e-4, feature_angle = 40.0, min_improvement = 0.0, focus = 0.1;
@@ -369,16 +369,16 @@ int main(int argc, char** argv) {
                          "cylinder:px,py,pz,ax,ay,az,r");
     optimize->add_option("--surface-tolerance", opt.surface_tolerance,
                          "Surface meshes: sliding vertices, their new faces and the input vertices stay within this "
-                         "fraction of the local edge length of the input surface (default 0.05)");
+                         "fraction of the local edge length of the input surface, both ways, densely measured (default 0.15)");
     optimize->add_option("--surface-tolerance-diagonal", opt.surface_tolerance_diagonal,
-                         "... and at most this fraction of the bounding-box diagonal (default 5e-4)");
+                         "... and at most this fraction of the bounding-box diagonal (default 1.5e-3)");
     optimize->add_flag("--no-boundary-offset", opt.no_boundary_offset,
                        "Tet boundaries: keep boundary vertices on the estimated surface (by default they may also "
                        "move along its normal within the boundary tolerance)");
     optimize->add_option("--boundary-tolerance", opt.boundary_tolerance,
-                         "The same for the boundary surface of tet meshes with --boundary slide (default 0.2)");
+                         "The same for the boundary surface of tet meshes with --boundary slide (default 0.6)");
     optimize->add_option("--boundary-tolerance-diagonal", opt.boundary_tolerance_diagonal,
-                         "... and its bound as a fraction of the bounding-box diagonal (default 1e-3)");
+                         "... and its bound as a fraction of the bounding-box diagonal (default 3e-3)");
     optimize->add_option("--min-feature-edges", opt.min_feature_edges,
                          "Detected shallow feature groups with fewer edges are noise, not features (default 40)");
     optimize->add_option("--threads", opt.threads, "Worker threads (default 0 = all cores)");

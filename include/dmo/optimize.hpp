@@ -54,19 +54,19 @@ struct OptimizeOptions {
     /// Surface meshes: the exact surface the vertices must stay on. Without it the
     /// surface is estimated from the input mesh.
     std::shared_ptr<const GivenSurface> surface;
-    /// Surface meshes: vertices sliding on the estimated surface, their new
-    /// faces, and the input vertices they leave behind stay within this fraction
-    /// of the local edge length of the input surface (the surface guard, which
-    /// bounds the Hausdorff distance both ways) ...
-    double surface_tolerance = 0.05;
+    /// Surface meshes: the output surface and the input surface stay within
+    /// this fraction of the input's local edge length of each other, both ways
+    /// (the two-sided Hausdorff distance of the whole surfaces; the surface
+    /// guard checks its sample points against a third of it) ...
+    double surface_tolerance = 0.15;
     /// ... and within this fraction of the bounding-box diagonal.
-    double surface_tolerance_diagonal = 5e-4;
+    double surface_tolerance_diagonal = 1.5e-3;
     /// The same bounds for the boundary surface of tet meshes with sliding
     /// boundaries: looser, because flat boundary tets improve only if their
     /// vertices may leave the input triangles a little (Stellar's boundary
     /// smoothing leaves them by more).
-    double boundary_tolerance = 0.2;
-    double boundary_tolerance_diagonal = 1e-3;
+    double boundary_tolerance = 0.6;
+    double boundary_tolerance_diagonal = 3e-3;
     /// Tet boundaries: after its search on the estimated surface, a boundary
     /// vertex is also searched along the surface normal, within the boundary
     /// tolerance (the surface guard still bounds the distance both ways), when

@@ -156,8 +156,7 @@ struct EstimatedSurfaceSpace {
     void map_screen_grid(const std::array<std::array<double, 64>, 2>& axis, int n, Vec3* out) const {
         model->patch_surface_grid(k, axis[0].data(), n, axis[1].data(), n, out);
     }
-    /// Without a guard (a vertex unfolding a folded-over face) every candidate on the estimated surface is.
-    bool admissible(const Vec3& x) const { return !guard || guard->admissible(k, *fan, x); }
+    bool admissible(const Vec3& x) const { return guard->admissible(k, *fan, x); }
 };
 
 }  // namespace dmo

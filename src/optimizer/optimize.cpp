@@ -227,9 +227,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
     constexpr bool untangling = std::is_same_v<Evaluator, UntanglingEvaluator<ResultBox>>;
     if (role == VertexRole::Surface && !c.options.surface) {
         c.guard->prepare(v, c.mesh.points, u.fan, untangling && c.topology.type != ElementType::Tetrahedron);
-        EstimatedSurfaceSpace space = estimated_surface_space(c, v, u.fan);
-        // Unfolding a folded-over face leaves the (folded) input surface there by design.
-        if (untangling && c.topology.type != ElementType::Tetrahedron) space.guard = nullptr;
+        const EstimatedSurfaceSpace space = estimated_surface_space(c, v, u.fan);
         eval.gather(c.topology, c.mesh.points, v,
                     normal_free ? c.frame.normal : c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
         const auto r = search_vertex(space, eval, c.search, scratch);
@@ -512,7 +510,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
         const double tolerance = sliding_tets ? options.boundary_tolerance : options.surface_tolerance;
         const double diagonal = sliding_tets ? options.boundary_tolerance_diagonal : options.surface_tolerance_diagonal;
         // The guard checks sample points (vertices, edge midpoints, centroids, input vertices); points
-        // between them deviate further (up to about 2.4 times where a flat triangle spans a shallow crease), so it checks against
+        // between them deviate further (up to about 2.7 times where a flat triangle spans a shallow crease), so it checks against
         // part of the bound: the whole surfaces, densely measured, stay within the tolerance.
         c.guard = std::make_unique<SurfaceGuard>(mesh.points, c.model->triangles(), kGuardBudget * tolerance,
                                                  kGuardBudget * diagonal * bounding_diagonal(mesh.points), options.threads);

@@ -14,6 +14,7 @@
 #include "geometry/point_triangle.hpp"
 #include "mesh/mesh_utils.hpp"
 #include "support/test_meshes.hpp"
+#include "surface/surface_deviation.hpp"
 #include "surface/surface_meshes.hpp"
 
 namespace dmo {
@@ -117,6 +118,24 @@ TEST(SurfaceOptimize, EveryInputVertexStaysWithinTheGuardOfTheOutput) {
     }
     EXPECT_GT(worst, 0.0);
     EXPECT_LE(worst, limit * (1 + 1e-9));
+}
+
+// The promise is about the whole surfaces, not the guard's sample points:
+// densely sampled (256 points per triangle), both ways, within the tolerance.
+TEST(SurfaceOptimize, DenseTwoSidedDistanceStaysWithinTheTolerance) {
+    for (unsigned seed : {1u, 2u, 3u}) {
+        Mesh m = test::jittered_icosphere(3, 0.4, seed);
+        const Mesh input = m;
+        const OptimizeOptions o;
+        optimize(m, o);
+        const std::vector<std::int32_t> tris = m.elements_of(ElementType::Triangle);
+        DeviationOptions dense;
+        dense.samples_per_triangle = 256;
+        const SurfaceDeviation d = two_sided_distance(input.points, tris, m.points, tris, dense);
+        const double limit = o.surface_tolerance_diagonal * bounding_diagonal(input.points);
+        EXPECT_GT(d.max_distance, 0.0) << seed;
+        EXPECT_LE(d.max_distance, limit) << seed;
+    }
 }
 
 TEST(SurfaceOptimize, SlidingTetBoundaryBeatsFixedAndKeepsTheCube) {

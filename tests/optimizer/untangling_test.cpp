@@ -239,9 +239,18 @@ TEST(Untangling, FoldedSurfaceTriangleCountsAsInverted) {
     Case c{Kind::Sphere, Fold::Mirror, false, 1, BoundaryMode::Slide, 1};
     const Mesh f = folded(c);
     EXPECT_GT(inverted(element_qualities(f, Metric::MeanRatio)), 0u);
+    // Within the default distance bound the fold may stay (it is part of the
+    // input surface the bound refers to); it never grows.
     Mesh out = f;
-    const OptimizeReport r = optimize(out, {});
+    OptimizeReport r = optimize(out, {});
     EXPECT_GT(r.inverted_before, 0u);
+    EXPECT_LE(r.inverted_after, r.inverted_before);
+    // Allowed to leave the folded input surface, the vertex unfolds it.
+    OptimizeOptions loose;
+    loose.surface_tolerance = 10;
+    loose.surface_tolerance_diagonal = 1;
+    out = f;
+    r = optimize(out, loose);
     EXPECT_EQ(r.inverted_after, 0u);
     EXPECT_EQ(inverted(element_qualities(out, Metric::MeanRatio)), 0u);
 }

@@ -164,9 +164,9 @@ class OptionsTest(unittest.TestCase):
         o = dmo.OptimizeOptions()
         expected = dict(metric="mean_ratio", grid=8, depth=3, initial_scale=0.5, max_recenters=4,
                         max_iterations=100, tolerance=1e-4, stall_sweeps=3, min_improvement=0.0,
-                        focus=0.1, boundary="slide", surface_tolerance=0.05,
-                        surface_tolerance_diagonal=5e-4, boundary_tolerance=0.2,
-                        boundary_tolerance_diagonal=1e-3, boundary_offset=True, feature_angle=40.0,
+                        focus=0.1, boundary="slide", surface_tolerance=0.15,
+                        surface_tolerance_diagonal=1.5e-3, boundary_tolerance=0.6,
+                        boundary_tolerance_diagonal=3e-3, boundary_offset=True, feature_angle=40.0,
                         min_feature_edges=40, threads=0, fast_path=True, active_set=True)
         self.assertEqual(o.to_dict(), expected)
         self.assertIsNone(o.progress)
@@ -230,12 +230,28 @@ class OptimizeTest(unittest.TestCase):
                 on_side = points[:, axis] == side
                 self.assertTrue((after[on_side, axis] == side).all())
         for key in ("iterations", "vertex_updates", "seconds", "setup_seconds", "setup_phases", "colors",
-                    "threads", "stop_reason", "vertices", "inverted_before", "inverted_after", "history",
-                    "warnings"):
+                    "threads", "stop_reason", "vertices", "inverted_before", "inverted_after", "inverted_elements",
+                    "history", "warnings"):
             self.assertIn(key, report)
         self.assertEqual(report["threads"], 1)
         self.assertTrue(set(report["history"][0]) >= {"sweep", "min_quality", "mean_quality", "updates", "moved"})
         self.assertAlmostEqual(report["history"][-1]["min_quality"], q1.min(), places=12)
+
+    def test_folded_planar_grid_is_untangled(self):
+        points, tris, interior = planar_grid()
+        folded = points.copy()
+        v = int(np.flatnonzero(interior)[0])
+        folded[v, :2] += 3.0 * np.linalg.norm(points[1] - points[0])  # far across its neighbours
+        mesh = dmo.Mesh(folded, tris)
+        self.assertGreater(dmo.quality_stats(mesh)["inverted"], 0)
+        report = dmo.optimize(mesh, boundary="fixed", threads=2)
+        self.assertGreater(report["inverted_before"], 0)
+        self.assertEqual(report["inverted_after"], 0)
+        self.assertEqual(report["inverted_elements"], [])
+        self.assertTrue((dmo.quality(mesh) > 0).all())
+        lo, hi = folded.min(axis=0), folded.max(axis=0)
+        inside = (mesh.points[:, :2] >= lo - 0.02) & (mesh.points[:, :2] <= hi + 0.02)
+        self.assertTrue(inside.all())
 
     def test_tet_cube_fixed_boundary_is_bit_identical(self):
         points, tets, boundary = tet_cube()
