@@ -34,12 +34,38 @@ def boundary_vertices(kind, cells, npts):
     return flag
 
 
+def jitter(pts, kind, cells, used, on_boundary, factor, rng):
+    """Volume and planar meshes: interior vertices; surfaces: every vertex, in its tangent plane."""
+    surface = kind != "tetra" and np.ptp(pts[:, 2]) > 0
+    k = cells.shape[1]
+    edges = np.concatenate([cells[:, [i, (i + 1) % k]] for i in range(k)]) if kind != "tetra" else \
+        np.concatenate([cells[:, [i, j]] for i in range(4) for j in range(i + 1, 4)])
+    length = np.zeros(len(pts)); count = np.zeros(len(pts))
+    el = np.linalg.norm(pts[edges[:, 0]] - pts[edges[:, 1]], axis=1)
+    for c in (0, 1):
+        np.add.at(length, edges[:, c], el); np.add.at(count, edges[:, c], 1)
+    length /= np.maximum(count, 1)
+    normal = np.zeros_like(pts)
+    if surface:
+        n = np.cross(pts[cells[:, 1]] - pts[cells[:, 0]], pts[cells[:, 2]] - pts[cells[:, 0]])
+        for c in range(k):
+            np.add.at(normal, cells[:, c], n)
+        normal /= np.maximum(np.linalg.norm(normal, axis=1), 1e-300)[:, None]
+    move = used if surface else used[~on_boundary[used]]
+    d = rng.uniform(-1, 1, size=(len(move), 3))
+    if kind != "tetra" and not surface:
+        d[:, 2] = 0
+    if surface:
+        d -= np.sum(d * normal[move], axis=1)[:, None] * normal[move]
+    pts[move] += factor * length[move][:, None] * d
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("input")
     ap.add_argument("output")
     ap.add_argument("--count", type=int, default=1)
-    ap.add_argument("--mode", choices=["mirror", "displace"], default="mirror")
+    ap.add_argument("--mode", choices=["mirror", "displace", "jitter"], default="mirror")
     ap.add_argument("--where", choices=["interior", "boundary"], default="interior")
     ap.add_argument("--factor", type=float, default=3.0)
     ap.add_argument("--seed", type=int, default=1)
@@ -55,6 +81,10 @@ def main():
     if len(pool) == 0:
         sys.exit("no %s vertices" % a.where)
     rng = np.random.default_rng(a.seed)
+    if a.mode == "jitter":  # every vertex (surfaces: along the surface) by up to factor x its edge length
+        jitter(pts, kind, cells, used, on_boundary, a.factor, rng)
+        meshio.write(a.output, meshio.Mesh(pts, [(kind, cells)]), file_format="vtk", binary=False)
+        return
     chosen = rng.choice(pool, size=min(a.count, len(pool)), replace=False)
     incident = {}
     for e, c in enumerate(cells):

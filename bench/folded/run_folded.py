@@ -7,7 +7,7 @@ diagonal from the input's box), more inverted than the input, exit status.
 Inverted counts are measured here from the output (signed tet volumes, signed
 planar areas), independently of dmo's report.
 
-usage: run_folded.py --dmo build/release/apps/dmo MESH... [--seeds 1] [--jobs 2]
+usage: run_folded.py --dmo build/release/apps/dmo MESH... [--seeds 1] [--jobs 2] [--option=--flag=value ...]
 """
 import argparse
 import concurrent.futures
@@ -37,6 +37,14 @@ def signed_sizes(mesh):
         a, b, c, d = (p[cells[:, i]] for i in range(4))
         return kind, np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a)
     k = cells.shape[1]
+    if np.ptp(p[:, 2]) > 0:  # a surface: folded when the normal opposes the mean of its corners' normals
+        n = np.cross(p[cells[:, 1]] - p[cells[:, 0]], p[cells[:, -1]] - p[cells[:, 0]]) if k == 3 else \
+            np.cross(p[cells[:, 2]] - p[cells[:, 0]], p[cells[:, 3]] - p[cells[:, 1]])
+        corner = np.zeros_like(p)
+        for i in range(k):
+            np.add.at(corner, cells[:, i], n)
+        corner /= np.maximum(np.linalg.norm(corner, axis=1), 1e-300)[:, None]
+        return kind, np.einsum("ij,ij->i", n, corner[cells].sum(axis=1))
     # corner areas along the plane normal (z for planar meshes), smallest per element
     corners = [np.cross(p[cells[:, (i + 1) % k]] - p[cells[:, i]], p[cells[:, (i - 1) % k]] - p[cells[:, i]])[:, 2]
                for i in range(k)]
@@ -63,7 +71,7 @@ def run_case(args, base, mesh_path, count, mode, where, boundary, seed):
         out = os.path.join(tmp, "out.vtk")
         rep = os.path.join(tmp, "r.json")
         r = subprocess.run([args.dmo, "optimize", folded, "-o", out, "--boundary", boundary, "--report", rep, "-q",
-                            "--threads", "2"], capture_output=True, text=True, timeout=600)
+                            "--threads", "2"] + args.option, capture_output=True, text=True, timeout=600)
         row = dict(mesh=os.path.basename(mesh_path), count=count, mode=mode, where=where, boundary=boundary, seed=seed,
                    rc=r.returncode, inverted_in=inv_in)
         if not os.path.exists(out):
@@ -86,6 +94,7 @@ def main():
     ap.add_argument("--seeds", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--json")
+    ap.add_argument("--option", action="append", default=[], help="an extra dmo option (repeatable), e.g. --option=--focus=0")
     ap.add_argument("meshes", nargs="+")
     a = ap.parse_args()
     rows = []
