@@ -224,9 +224,8 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
     const VertexRole role = c.roles.role[v];
     // The fast tet evaluator does not use the reference normal (no need to estimate one for it).
     constexpr bool normal_free = std::is_same_v<Evaluator, FastMeanRatioEvaluator<ElementType::Tetrahedron>>;
-    constexpr bool untangling = std::is_same_v<Evaluator, UntanglingEvaluator<ResultBox>>;
     if (role == VertexRole::Surface && !c.options.surface) {
-        c.guard->prepare(v, c.mesh.points, u.fan, untangling && c.topology.type != ElementType::Tetrahedron);
+        c.guard->prepare(v, c.mesh.points, u.fan);
         const EstimatedSurfaceSpace space = estimated_surface_space(c, v, u.fan);
         eval.gather(c.topology, c.mesh.points, v,
                     normal_free ? c.frame.normal : c.model->surface_normal(space.k, space.p0[0], space.p0[1]), normals(c));
@@ -271,7 +270,7 @@ double update_vertex(Context& c, std::int32_t v, Evaluator& eval, UpdateScratch&
         space.vertex = v;
         SearchResult<1> r;
         if (role == VertexRole::Feature) {
-            c.guard->prepare(v, c.mesh.points, u.fan, untangling && c.topology.type != ElementType::Tetrahedron);
+            c.guard->prepare(v, c.mesh.points, u.fan);
             eval.gather(c.topology, c.mesh.points, v, c.model->frame(v).normal, normals(c));
             r = search_vertex(space, eval, c.search, scratch);
         } else {

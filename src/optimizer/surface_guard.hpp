@@ -101,10 +101,7 @@ public:
     };
 
     /// Prepares `fan` for moves of vertex v with the other vertices at `current`.
-    /// `folded`: v has a folded-over element, so its own input position is an
-    /// artefact of the fold (the surface its neighbours span does not hold it)
-    /// and is not watched: the vertex may leave it to unfold.
-    void prepare(std::int32_t v, const std::vector<Vec3>& current, Fan& fan, bool folded = false) const {
+    void prepare(std::int32_t v, const std::vector<Vec3>& current, Fan& fan) const {
         fan.vertex = v;
         fan.corners.clear();
         fan.face_ids.clear();
@@ -166,7 +163,7 @@ public:
             entry.end = static_cast<std::int32_t>(fan.watch_faces.size());
             fan.watches.push_back(entry);
         };
-        if (!folded) watch(v);
+        watch(v);
         for (std::int32_t w : ids) watch(w);
     }
 
