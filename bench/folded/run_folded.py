@@ -40,11 +40,19 @@ def signed_sizes(mesh):
     if np.ptp(p[:, 2]) > 0:  # a surface: folded when the normal opposes the mean of its corners' normals
         n = np.cross(p[cells[:, 1]] - p[cells[:, 0]], p[cells[:, -1]] - p[cells[:, 0]]) if k == 3 else \
             np.cross(p[cells[:, 2]] - p[cells[:, 0]], p[cells[:, 3]] - p[cells[:, 1]])
-        corner = np.zeros_like(p)
-        for i in range(k):
-            np.add.at(corner, cells[:, i], n)
-        corner /= np.maximum(np.linalg.norm(corner, axis=1), 1e-300)[:, None]
-        return kind, np.einsum("ij,ij->i", n, corner[cells].sum(axis=1))
+        def against_corners(excluded):  # corner normals without the excluded elements (all where none is left)
+            corner, every = np.zeros_like(p), np.zeros_like(p)
+            for i in range(k):
+                np.add.at(every, cells[:, i], n)
+                np.add.at(corner, cells[:, i], n * (~excluded)[:, None])
+            empty = np.linalg.norm(corner, axis=1) == 0
+            corner[empty] = every[empty]
+            corner /= np.maximum(np.linalg.norm(corner, axis=1), 1e-300)[:, None]
+            return np.einsum("ij,ij->i", n, corner[cells].sum(axis=1))
+        s = against_corners(np.zeros(len(cells), bool))
+        if np.any(s < 0):  # again without the folded ones: they skew their corners' normals
+            s = against_corners(s < 0)
+        return kind, s
     # corner areas along the plane normal (z for planar meshes), smallest per element
     corners = [np.cross(p[cells[:, (i + 1) % k]] - p[cells[:, i]], p[cells[:, (i - 1) % k]] - p[cells[:, i]])[:, 2]
                for i in range(k)]

@@ -66,22 +66,51 @@ std::vector<std::uint8_t> winding_flips(const std::vector<std::int32_t>& element
     return flip;
 }
 
+namespace {
+
+// Per element: whether its normal points against the mean of its corners'
+// normals, each the normalised sum of the area normals of its elements that
+// are not `excluded` (all of them where every one is).
+std::vector<std::uint8_t> folded_against_corners(const std::vector<std::int32_t>& elements, int nodes,
+                                                 const std::vector<Vec3>& area, std::size_t vertex_count,
+                                                 const std::vector<std::uint8_t>& excluded) {
+    const std::size_t count = area.size();
+    std::vector<Vec3> corner(vertex_count, Vec3{0, 0, 0}), all(vertex_count, Vec3{0, 0, 0});
+    for (std::size_t e = 0; e < count; ++e)
+        for (int j = 0; j < nodes; ++j) {
+            const auto v = static_cast<std::size_t>(elements[e * static_cast<std::size_t>(nodes) + static_cast<std::size_t>(j)]);
+            all[v] = all[v] + area[e];
+            if (excluded.empty() || !excluded[e]) corner[v] = corner[v] + area[e];
+        }
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+        const Vec3& n = norm(corner[v]) > 0 ? corner[v] : all[v];
+        corner[v] = norm(n) > 0 ? normalized(n) : Vec3{0, 0, 0};
+    }
+    std::vector<std::uint8_t> folded(count, 0);
+    for (std::size_t e = 0; e < count; ++e) {
+        Vec3 reference{0, 0, 0};
+        for (int j = 0; j < nodes; ++j)
+            reference = reference + corner[static_cast<std::size_t>(elements[e * static_cast<std::size_t>(nodes) + static_cast<std::size_t>(j)])];
+        folded[e] = dot(area[e], reference) < 0;
+    }
+    return folded;
+}
+
+}  // namespace
+
 std::vector<Vec3> fold_aware_normals(const std::vector<std::int32_t>& elements, int nodes, const std::vector<Vec3>& points) {
     const std::size_t count = elements.size() / static_cast<std::size_t>(nodes);
-    std::vector<Vec3> own(count), corner(points.size(), Vec3{0, 0, 0});
+    std::vector<Vec3> own(count);
+    for (std::size_t e = 0; e < count; ++e) own[e] = area_normal(&elements[e * static_cast<std::size_t>(nodes)], nodes, points);
+    // Twice: a folded element (often stretched) skews its corners' normals and
+    // can make its unfolded neighbours look folded; the second pass leaves the
+    // elements the first found folded out of the corner normals.
+    std::vector<std::uint8_t> folded = folded_against_corners(elements, nodes, own, points.size(), {});
+    if (std::find(folded.begin(), folded.end(), std::uint8_t{1}) != folded.end())
+        folded = folded_against_corners(elements, nodes, own, points.size(), folded);
     for (std::size_t e = 0; e < count; ++e) {
-        const std::int32_t* el = &elements[e * static_cast<std::size_t>(nodes)];
-        own[e] = area_normal(el, nodes, points);
-        for (int j = 0; j < nodes; ++j) corner[static_cast<std::size_t>(el[j])] = corner[static_cast<std::size_t>(el[j])] + own[e];
-    }
-    for (Vec3& n : corner) n = norm(n) > 0 ? normalized(n) : Vec3{0, 0, 0};
-    for (std::size_t e = 0; e < count; ++e) {
-        const std::int32_t* el = &elements[e * static_cast<std::size_t>(nodes)];
-        Vec3 reference{0, 0, 0};
-        for (int j = 0; j < nodes; ++j) reference = reference + corner[static_cast<std::size_t>(el[j])];
-        const bool folded = dot(own[e], reference) < 0;
         own[e] = normalized(own[e]);
-        if (folded) own[e] = -1.0 * own[e];
+        if (folded[e]) own[e] = -1.0 * own[e];
     }
     return own;
 }

@@ -785,6 +785,61 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     return report;
 }
 
+// Surfaces: the optimizer judges folds against the input's orientation, but
+// the output is measured (dmo quality, the CLI) against its own: where a
+// move leaves an element folded or below the input's minimum by that measure,
+// the element's vertices go back to their input positions, until none is.
+void keep_folds_from_growing(Mesh& mesh, const MeshFrame& frame, const std::vector<Vec3>& input_points,
+                             const OptimizeOptions& options, OptimizeReport& report) {
+    if (options.user_metric) return;
+    std::vector<Vec3> output_points = mesh.points;
+    mesh.points = input_points;
+    const std::vector<double> q_in = element_qualities(mesh, frame, options.metric);
+    mesh.points = std::move(output_points);
+    double floor = std::numeric_limits<double>::infinity();
+    for (double q : q_in) floor = std::min(floor, q);
+    const int k = nodes_per_element(frame.type);
+    const std::vector<std::int32_t> elements = mesh.elements_of(frame.type);
+    std::vector<double> q_out;
+    std::size_t restored = 0;
+    for (int round = 0; round < 100; ++round) {
+        q_out = element_qualities(mesh, frame, options.metric);
+        std::size_t now = 0;
+        std::vector<std::uint8_t> widen(mesh.points.size(), 0);  // an element already at its input positions: its neighbours go back
+        const auto vertex = [&](std::size_t e, int j) {
+            return static_cast<std::size_t>(elements[e * static_cast<std::size_t>(k) + static_cast<std::size_t>(j)]);
+        };
+        bool any_widen = false;
+        for (std::size_t e = 0; e < q_out.size(); ++e) {
+            const bool new_fold = !(q_out[e] > 0) && q_in[e] > 0;
+            if (!new_fold && !(q_out[e] < floor)) continue;
+            std::size_t before = now;
+            for (int j = 0; j < k; ++j)
+                if (mesh.points[vertex(e, j)] != input_points[vertex(e, j)]) mesh.points[vertex(e, j)] = input_points[vertex(e, j)], ++now;
+            if (now == before)
+                for (int j = 0; j < k; ++j) widen[vertex(e, j)] = 1, any_widen = true;
+        }
+        if (any_widen)
+            for (std::size_t e = 0; e < q_out.size(); ++e) {
+                bool touches = false;
+                for (int j = 0; j < k; ++j) touches = touches || widen[vertex(e, j)];
+                if (!touches) continue;
+                for (int j = 0; j < k; ++j)
+                    if (mesh.points[vertex(e, j)] != input_points[vertex(e, j)]) mesh.points[vertex(e, j)] = input_points[vertex(e, j)], ++now;
+            }
+        if (now == 0) break;
+        restored += now;
+    }
+    if (restored > 0)
+        report.warnings.push_back(std::to_string(restored) + " vertices back at their input positions: their moves left elements "
+                                  "folded (or below the input's minimum) as measured on the output");
+    report.inverted_before = count_inverted(q_in);  // both by the output's own measure
+    report.inverted_after = count_inverted(q_out);
+    report.inverted_elements.clear();
+    for (std::size_t e = 0; e < q_out.size(); ++e)
+        if (!(q_out[e] > 0)) report.inverted_elements.push_back(e);
+}
+
 }  // namespace
 
 OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
@@ -799,7 +854,11 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     OptimizeReport start;
     start.setup_phases.emplace_back("validate_renumber", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     OptimizeReport report = optimize_in_order(work, options, t0, std::move(start), std::move(element_order), order);
+    const MeshFrame frame = detect_frame(mesh);
+    const bool surface = !frame.planar && frame.type != ElementType::Tetrahedron;
+    const std::vector<Vec3> input_points = surface ? mesh.points : std::vector<Vec3>{};
     for (std::size_t i = 0; i < order.size(); ++i) mesh.points[static_cast<std::size_t>(order[i])] = work.points[i];
+    if (surface) keep_folds_from_growing(mesh, frame, input_points, options, report);
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report;
 }
