@@ -11,12 +11,18 @@
 
 namespace dmo {
 
-/// Length of the diagonal of the axis-aligned bounding box (0 for no points).
-inline double bounding_diagonal(const std::vector<Vec3>& points) {
-    if (points.empty()) return 0.0;
+/// Lowest and highest corner of the axis-aligned bounding box (zeros for no points).
+inline std::pair<Vec3, Vec3> bounding_box(const std::vector<Vec3>& points) {
+    if (points.empty()) return {};
     Vec3 lo = points.front(), hi = lo;
     for (const Vec3& p : points)
         for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+    return {lo, hi};
+}
+
+/// Length of the diagonal of the axis-aligned bounding box (0 for no points).
+inline double bounding_diagonal(const std::vector<Vec3>& points) {
+    const auto [lo, hi] = bounding_box(points);
     return norm(hi - lo);
 }
 

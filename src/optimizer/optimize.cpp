@@ -11,6 +11,7 @@
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 #include <type_traits>
 
 #include "dmo/error.hpp"
@@ -89,9 +90,8 @@ struct ResultBox {
 };
 
 ResultBox result_box(const std::vector<Vec3>& points) {
-    ResultBox box{points.front(), points.front()};
-    for (const Vec3& p : points)
-        for (int k = 0; k < 3; ++k) box.lo[k] = std::min(box.lo[k], p[k]), box.hi[k] = std::max(box.hi[k], p[k]);
+    ResultBox box;
+    std::tie(box.lo, box.hi) = bounding_box(points);
     const double margin = 0.01 * norm(box.hi - box.lo);
     for (int k = 0; k < 3; ++k) box.lo[k] -= margin, box.hi[k] += margin;
     return box;
@@ -481,6 +481,56 @@ private:
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+// Surfaces: the optimizer judges folds against the input's orientation, but
+// the output is measured (dmo quality, the CLI) against its own: where a
+// move leaves an element folded or below the input's minimum by that measure,
+// the element's vertices (and, when they are already back, its neighbours)
+// go back to their input positions, until none is. Returns the output's
+// element qualities by that measure (the work mesh's element order).
+std::vector<double> repair_new_folds(Context& c, const std::vector<Vec3>& input_points, OptimizeReport& report) {
+    Mesh& mesh = c.mesh;
+    std::vector<Vec3> output_points = input_points;
+    mesh.points.swap(output_points);
+    const std::vector<double> q_in = element_qualities(mesh, c.frame, c.options.metric);
+    mesh.points.swap(output_points);
+    const double floor = *std::min_element(q_in.begin(), q_in.end());
+    const auto k = static_cast<std::size_t>(c.topology.nodes);
+    const auto vertex = [&](std::size_t e, std::size_t j) { return static_cast<std::size_t>(c.topology.elements[e * k + j]); };
+    std::size_t restored = 0;
+    // Puts every vertex of element e back; whether one was not there yet.
+    const auto put_back = [&](std::size_t e) {
+        bool any = false;
+        for (std::size_t j = 0; j < k; ++j)
+            if (mesh.points[vertex(e, j)] != input_points[vertex(e, j)]) mesh.points[vertex(e, j)] = input_points[vertex(e, j)], any = true, ++restored;
+        return any;
+    };
+    std::vector<double> q_out;
+    std::vector<std::uint8_t> widen(mesh.points.size(), 0);
+    for (int round = 0; round < 100; ++round) {
+        q_out = element_qualities(mesh, c.frame, c.options.metric);
+        const std::size_t before = restored;
+        bool any_widen = false;
+        for (std::size_t e = 0; e < q_out.size(); ++e) {
+            const bool new_fold = !(q_out[e] > 0) && q_in[e] > 0;
+            if ((new_fold || q_out[e] < floor) && !put_back(e))
+                for (std::size_t j = 0; j < k; ++j) widen[vertex(e, j)] = 1, any_widen = true;
+        }
+        if (any_widen)
+            for (std::size_t e = 0; e < q_out.size(); ++e) {
+                bool touches = false;
+                for (std::size_t j = 0; j < k; ++j) touches = touches || widen[vertex(e, j)];
+                if (touches) put_back(e);
+            }
+        std::fill(widen.begin(), widen.end(), std::uint8_t{0});
+        if (restored == before) break;
+    }
+    if (restored > 0)
+        report.warnings.push_back(std::to_string(restored) + " vertices back at their input positions: their moves left elements "
+                                  "folded (or below the input's minimum) as measured on the output");
+    report.inverted_before = count_inverted(q_in);  // by the output's own measure, like inverted_after
+    return q_out;
+}
+
 // `element_order`: the input index of each element (renumbered() reorders
 // them), for the initial_qualities and final_qualities callbacks; empty when
 // their order is the input's.
@@ -526,6 +576,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
     }
     // Folded-over elements are measured against their neighbours' orientation: inverted, to be untangled.
     if (surface_mesh) c.element_normal = fold_aware_normals(c.topology.elements, c.topology.nodes, mesh.points);
+    const std::vector<Vec3> input_points = surface_mesh && !options.user_metric ? mesh.points : std::vector<Vec3>{};  // for the fold repair
     c.axes2 = plane_axes(c.frame.normal);
     c.search = {options.grid, options.depth, options.initial_scale, options.max_recenters};
     report.vertices = c.roles.counts;
@@ -777,67 +828,19 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
             break;
         }
     }
-    report.inverted_after = count_inverted(q);
-    for (std::size_t e = 0; e < q.size(); ++e)
-        if (!(q[e] > 0)) report.inverted_elements.push_back(element_order.size() == q.size() ? static_cast<std::size_t>(element_order[e]) : e);
+    // Surfaces: the inverted elements as the output itself measures them (after the repair).
+    std::vector<double> measured;
+    if (surface_mesh && !options.user_metric) {
+        measured = repair_new_folds(c, input_points, report);
+        update_all_qualities(c, q);  // vertices may have gone back
+    }
+    const std::vector<double>& out = measured.empty() ? q : measured;
+    report.inverted_after = count_inverted(out);
+    for (std::size_t e = 0; e < out.size(); ++e)
+        if (!(out[e] > 0)) report.inverted_elements.push_back(element_order.size() == out.size() ? static_cast<std::size_t>(element_order[e]) : e);
     std::sort(report.inverted_elements.begin(), report.inverted_elements.end());
     if (options.final_qualities) options.final_qualities(element_order.size() == q.size() ? in_input_order() : std::move(q));
     return report;
-}
-
-// Surfaces: the optimizer judges folds against the input's orientation, but
-// the output is measured (dmo quality, the CLI) against its own: where a
-// move leaves an element folded or below the input's minimum by that measure,
-// the element's vertices go back to their input positions, until none is.
-void keep_folds_from_growing(Mesh& mesh, const MeshFrame& frame, const std::vector<Vec3>& input_points,
-                             const OptimizeOptions& options, OptimizeReport& report) {
-    if (options.user_metric) return;
-    std::vector<Vec3> output_points = mesh.points;
-    mesh.points = input_points;
-    const std::vector<double> q_in = element_qualities(mesh, frame, options.metric);
-    mesh.points = std::move(output_points);
-    double floor = std::numeric_limits<double>::infinity();
-    for (double q : q_in) floor = std::min(floor, q);
-    const int k = nodes_per_element(frame.type);
-    const std::vector<std::int32_t> elements = mesh.elements_of(frame.type);
-    std::vector<double> q_out;
-    std::size_t restored = 0;
-    for (int round = 0; round < 100; ++round) {
-        q_out = element_qualities(mesh, frame, options.metric);
-        std::size_t now = 0;
-        std::vector<std::uint8_t> widen(mesh.points.size(), 0);  // an element already at its input positions: its neighbours go back
-        const auto vertex = [&](std::size_t e, int j) {
-            return static_cast<std::size_t>(elements[e * static_cast<std::size_t>(k) + static_cast<std::size_t>(j)]);
-        };
-        bool any_widen = false;
-        for (std::size_t e = 0; e < q_out.size(); ++e) {
-            const bool new_fold = !(q_out[e] > 0) && q_in[e] > 0;
-            if (!new_fold && !(q_out[e] < floor)) continue;
-            std::size_t before = now;
-            for (int j = 0; j < k; ++j)
-                if (mesh.points[vertex(e, j)] != input_points[vertex(e, j)]) mesh.points[vertex(e, j)] = input_points[vertex(e, j)], ++now;
-            if (now == before)
-                for (int j = 0; j < k; ++j) widen[vertex(e, j)] = 1, any_widen = true;
-        }
-        if (any_widen)
-            for (std::size_t e = 0; e < q_out.size(); ++e) {
-                bool touches = false;
-                for (int j = 0; j < k; ++j) touches = touches || widen[vertex(e, j)];
-                if (!touches) continue;
-                for (int j = 0; j < k; ++j)
-                    if (mesh.points[vertex(e, j)] != input_points[vertex(e, j)]) mesh.points[vertex(e, j)] = input_points[vertex(e, j)], ++now;
-            }
-        if (now == 0) break;
-        restored += now;
-    }
-    if (restored > 0)
-        report.warnings.push_back(std::to_string(restored) + " vertices back at their input positions: their moves left elements "
-                                  "folded (or below the input's minimum) as measured on the output");
-    report.inverted_before = count_inverted(q_in);  // both by the output's own measure
-    report.inverted_after = count_inverted(q_out);
-    report.inverted_elements.clear();
-    for (std::size_t e = 0; e < q_out.size(); ++e)
-        if (!(q_out[e] > 0)) report.inverted_elements.push_back(e);
 }
 
 }  // namespace
@@ -854,11 +857,7 @@ OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     OptimizeReport start;
     start.setup_phases.emplace_back("validate_renumber", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     OptimizeReport report = optimize_in_order(work, options, t0, std::move(start), std::move(element_order), order);
-    const MeshFrame frame = detect_frame(mesh);
-    const bool surface = !frame.planar && frame.type != ElementType::Tetrahedron;
-    const std::vector<Vec3> input_points = surface ? mesh.points : std::vector<Vec3>{};
     for (std::size_t i = 0; i < order.size(); ++i) mesh.points[static_cast<std::size_t>(order[i])] = work.points[i];
-    if (surface) keep_folds_from_growing(mesh, frame, input_points, options, report);
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report;
 }
