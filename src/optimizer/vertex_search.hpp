@@ -1,18 +1,10 @@
 #pragma once
 // Algorithm 1 of the paper for one vertex, written once for every candidate
-// space and evaluator (both compile-time policies).
-//
-// The evaluator provides
-//   double current() ;                                      quality at the vertex's stored position
-//   void batch(const Vec3* xs, int count, double* out,     vertex quality at each candidate (may be screened
-//              double floor, bool only_best) ;             at lower precision); a candidate below `floor`, or
-//                                                           with `only_best` below an earlier candidate, may
-//                                                           be reported with any value below that bound
-//   double exact(const Vec3& x) ;                          vertex quality at x at full precision
-// and may declare `static constexpr bool kExactBatch = true` when batch()
-// values are already exact() values (then a winner is not evaluated again);
-// and a space may provide `bool admissible(const Vec3&) const`: a screened
-// winner that is not admissible is dropped for the next best.
+// space and evaluator (the policies of search_policies.hpp). Each grid level
+// finds its best candidate by one of three strategies, overloads chosen by
+// what the space and the evaluator provide: the evaluator generates an affine
+// grid itself; a costly surface map is screened on a cheap one; or every
+// candidate is mapped and evaluated.
 #include <algorithm>
 #include <array>
 #include <utility>
@@ -21,6 +13,7 @@
 
 #include "dmo/mesh.hpp"
 #include "optimizer/screening_batch.hpp"
+#include "optimizer/search_policies.hpp"
 
 namespace dmo {
 
@@ -128,7 +121,131 @@ void generate(const Space& space, const Axes& axis, int n, Vec3* out, bool scree
     }
 }
 
-template <class Space, class Evaluator>
+/// Per-axis coordinates of a level's candidates (only the first n are used:
+/// not zeroed, which would cost a memset per level).
+template <int D>
+using LevelAxes = std::array<std::array<double, 64>, D>;
+
+/// A level's winner: its index in the grid (-1: none at or above the current
+/// quality), its value, and whether that value is already full precision.
+struct LevelBest {
+    int index = -1;
+    double value = -std::numeric_limits<double>::infinity();
+    bool exact = false;
+};
+
+/// Affine space and a grid evaluator: the evaluator generates the grid itself
+/// and returns only the winner at or above the current quality; only that
+/// candidate is mapped in double.
+template <AffineSpace Space, GridEvaluator<Space::dims> Evaluator>
+    requires(!ConstrainedSpace<Space>)
+LevelBest best_of_level(const Space& space, Evaluator& eval, const LevelAxes<Space::dims>& axis, int n, double current,
+                        SearchScratch& scratch) {
+    constexpr int D = Space::dims;
+    GridOffsets<D> offsets;
+    for (int k = 0; k < D; ++k) {
+        const Vec3 a = space.axis(k);
+        for (int i = 0; i < n; ++i)
+            offsets[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] = axis[k][static_cast<std::size_t>(i)] * a;
+    }
+    const ScreenedWinner w = eval.template grid_best<D>(space.origin, offsets, n, current);
+    LevelBest best;
+    best.index = w.index;
+    if (best.index >= 0) {
+        scratch.positions[static_cast<std::size_t>(best.index)] = space.map(params_of(axis, best.index, n, space));
+        best.value = static_cast<double>(w.value);
+    }
+    return best;
+}
+
+/// The screened candidates' exact positions (all at once where the space shares work across them).
+template <ScreenedSpace Space, std::size_t K>
+void map_exactly(const Space& space, const LevelAxes<Space::dims>& axis, int n,
+                 const std::array<std::pair<double, int>, K>& top, int found, SearchScratch& scratch) {
+    if constexpr (requires(const typename Space::Param* xi, Vec3* out) { space.map_many(xi, 1, out); }) {
+        std::array<typename Space::Param, K> params;
+        std::array<Vec3, K> mapped;
+        for (int r = 0; r < found; ++r) params[static_cast<std::size_t>(r)] = params_of(axis, top[static_cast<std::size_t>(r)].second, n, space);
+        space.map_many(params.data(), found, mapped.data());
+        for (int r = 0; r < found; ++r)
+            scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)] = mapped[static_cast<std::size_t>(r)];
+    } else {
+        for (int r = 0; r < found; ++r) {
+            const int i = top[static_cast<std::size_t>(r)].second;
+            scratch.positions[static_cast<std::size_t>(i)] = space.map(params_of(axis, i, n, space));
+        }
+    }
+}
+
+/// Replaces the screened values of the top candidates by full-precision ones.
+template <VertexEvaluator Evaluator, std::size_t K>
+void evaluate_exactly(Evaluator& eval, std::array<std::pair<double, int>, K>& top, int found, const SearchScratch& scratch) {
+    if constexpr (requires(const Vec3* xs, double* out) { eval.exact_many(xs, 1, out); }) {
+        std::array<Vec3, K> xs;
+        std::array<double, K> exact;
+        for (int r = 0; r < found; ++r) xs[static_cast<std::size_t>(r)] = scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)];
+        eval.exact_many(xs.data(), found, exact.data());
+        for (int r = 0; r < found; ++r) top[static_cast<std::size_t>(r)].first = exact[static_cast<std::size_t>(r)];
+    } else {
+        for (int r = 0; r < found; ++r)
+            top[static_cast<std::size_t>(r)].first = eval.exact(scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)]);
+    }
+}
+
+/// A space whose exact map is costly (the blended surface estimate): all
+/// candidates are screened on a cheap approximation of it, then the best few
+/// are mapped exactly and judged in full precision.
+template <ScreenedSpace Space, VertexEvaluator Evaluator>
+LevelBest best_of_level(const Space& space, Evaluator& eval, const LevelAxes<Space::dims>& axis, int n, double current,
+                        SearchScratch& scratch) {
+    const int count = static_cast<int>(scratch.positions.size());
+    if constexpr (requires { space.map_screen_grid(axis, n, scratch.positions.data()); })
+        space.map_screen_grid(axis, n, scratch.positions.data());
+    else
+        generate(space, axis, n, scratch.positions.data(), true);
+    eval.batch(scratch.positions.data(), count, scratch.qualities.data(), -std::numeric_limits<double>::infinity(), false);
+    constexpr int kRefine = 8;
+    std::array<std::pair<double, int>, kRefine> top{};
+    const int found = best_few<kRefine>(scratch.qualities, count, top);  // ties: lower index
+    map_exactly(space, axis, n, top, found, scratch);
+    evaluate_exactly(eval, top, found, scratch);
+    // Best exact value first (ties: lower index), then the first admissible one.
+    std::sort(top.begin(), top.begin() + found,
+              [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+    LevelBest best;
+    for (int r = 0; r < found && top[static_cast<std::size_t>(r)].first > current; ++r) {
+        const int i = top[static_cast<std::size_t>(r)].second;
+        if constexpr (ConstrainedSpace<Space>) {
+            if (!space.admissible(scratch.positions[static_cast<std::size_t>(i)])) continue;
+        }
+        return {i, top[static_cast<std::size_t>(r)].first, true};
+    }
+    return best;
+}
+
+/// Every candidate mapped and evaluated. Only candidates that beat the current
+/// quality matter; without an admissible() check only the winner does.
+template <CandidateSpace Space, VertexEvaluator Evaluator>
+LevelBest best_of_level(const Space& space, Evaluator& eval, const LevelAxes<Space::dims>& axis, int n, double current,
+                        SearchScratch& scratch) {
+    const int count = static_cast<int>(scratch.positions.size());
+    generate(space, axis, n, scratch.positions.data());
+    eval.batch(scratch.positions.data(), count, scratch.qualities.data(), current, !ConstrainedSpace<Space>);
+    int best = argmax(scratch.qualities, count);
+    if constexpr (ConstrainedSpace<Space>) {
+        // Asked lazily: only the winner, then the next best.
+        while (scratch.qualities[static_cast<std::size_t>(best)] > current &&
+               !space.admissible(scratch.positions[static_cast<std::size_t>(best)])) {
+            scratch.qualities[static_cast<std::size_t>(best)] = -std::numeric_limits<double>::infinity();
+            best = argmax(scratch.qualities, count);
+        }
+    }
+    return {best, scratch.qualities[static_cast<std::size_t>(best)], ExactBatchEvaluator<Evaluator>};
+}
+
+/// Algorithm 1: the best of an n^D grid around the vertex, levels shrinking by
+/// 2/(n-1); a winner on the grid's border re-centres it without shrinking.
+template <CandidateSpace Space, VertexEvaluator Evaluator>
 SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, const SearchParams& p,
                                         SearchScratch& scratch) {
     constexpr int D = Space::dims;
@@ -142,121 +259,26 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
     result.param = space.start();
     std::array<double, D> center = result.param, half = space.extent();
     for (int k = 0; k < D; ++k) half[k] *= p.scale;
-
     // Offsets (n-1-2i)/(n-1) of candidate i on an axis: symmetric around the centre.
-    std::vector<double>& unit = unit_offsets(p.n);
+    const std::vector<double>& unit = unit_offsets(p.n);
     int level = 0, recenters = 0;
     while (level <= p.depth) {
-        // Per-axis coordinates first, then all combinations (last axis fastest):
-        // no divisions per candidate, and the innermost loop is a plain sweep.
-        std::array<std::array<double, 64>, D> axis;  // only the first n are used: not zeroed (a memset per level)
+        LevelAxes<D> axis;
         for (int k = 0; k < D; ++k)
             for (int i = 0; i < p.n; ++i)
                 axis[k][static_cast<std::size_t>(i)] = center[k] + half[k] * unit[static_cast<std::size_t>(i)];
-        constexpr bool constrained = requires(const Space& s, const Vec3& x) { s.admissible(x); };
-        int best = -1;
-        double screened = -std::numeric_limits<double>::infinity();
-        bool screened_exactly = false;  // `screened` is already the full-precision value
-        if constexpr (!constrained && requires(const Space& s, Evaluator& e, const GridOffsets<D>& o) {
-                          s.axis(0);
-                          e.template grid_best<D>(s.origin, o, 1, 0.0);
-                      }) {
-            // Affine space and a fast evaluator: the evaluator generates the
-            // grid itself and returns only the winner at or above the current
-            // quality; only that candidate is mapped in double.
-            GridOffsets<D> offsets;
-            for (int k = 0; k < D; ++k) {
-                const Vec3 a = space.axis(k);
-                for (int i = 0; i < p.n; ++i)
-                    offsets[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] = axis[k][static_cast<std::size_t>(i)] * a;
-            }
-            const ScreenedWinner w = eval.template grid_best<D>(space.origin, offsets, p.n, result.quality);
-            best = w.index;
-            if (best >= 0) {
-                scratch.positions[static_cast<std::size_t>(best)] = space.map(params_of(axis, best, p.n, space));
-                screened = static_cast<double>(w.value);
-            }
-        } else if constexpr (requires(const Space& s, const typename Space::Param& xi) { s.map_screen(xi); }) {
-            // Spaces whose exact map is costly (the blended surface estimate)
-            // screen all candidates on a cheap approximation of it, then map the
-            // best few exactly and judge those in full precision.
-            if constexpr (requires { space.map_screen_grid(axis, p.n, scratch.positions.data()); })
-                space.map_screen_grid(axis, p.n, scratch.positions.data());
-            else
-                generate(space, axis, p.n, scratch.positions.data(), true);
-            eval.batch(scratch.positions.data(), count, scratch.qualities.data(), -std::numeric_limits<double>::infinity(), false);
-            constexpr int kRefine = 8;
-            std::array<std::pair<double, int>, kRefine> top{};
-            // The kRefine best screened candidates (ties: lower index) in one pass.
-            const int found = best_few<kRefine>(scratch.qualities, count, top);
-            if constexpr (requires(const typename Space::Param* xi, Vec3* out) { space.map_many(xi, 1, out); }) {
-                // All exact maps of the level at once (they share the blend set).
-                std::array<typename Space::Param, kRefine> params;
-                std::array<Vec3, kRefine> mapped;
-                for (int r = 0; r < found; ++r) params[static_cast<std::size_t>(r)] = params_of(axis, top[static_cast<std::size_t>(r)].second, p.n, space);
-                space.map_many(params.data(), found, mapped.data());
-                for (int r = 0; r < found; ++r)
-                    scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)] = mapped[static_cast<std::size_t>(r)];
-            } else {
-                for (int r = 0; r < found; ++r) {
-                    const int i = top[static_cast<std::size_t>(r)].second;
-                    scratch.positions[static_cast<std::size_t>(i)] = space.map(params_of(axis, i, p.n, space));
-                }
-            }
-            if constexpr (requires(const Vec3* xs, double* out) { eval.exact_many(xs, 1, out); }) {
-                std::array<Vec3, kRefine> xs;
-                std::array<double, kRefine> exact;
-                for (int r = 0; r < found; ++r) xs[static_cast<std::size_t>(r)] = scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)];
-                eval.exact_many(xs.data(), found, exact.data());
-                for (int r = 0; r < found; ++r) top[static_cast<std::size_t>(r)].first = exact[static_cast<std::size_t>(r)];
-            } else {
-                for (int r = 0; r < found; ++r)
-                    top[static_cast<std::size_t>(r)].first = eval.exact(scratch.positions[static_cast<std::size_t>(top[static_cast<std::size_t>(r)].second)]);
-            }
-            // Best exact value first (ties: lower index), then the first admissible one.
-            std::sort(top.begin(), top.begin() + found,
-                      [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
-            for (int r = 0; r < found && top[static_cast<std::size_t>(r)].first > result.quality; ++r) {
-                const int i = top[static_cast<std::size_t>(r)].second;
-                if constexpr (constrained) {
-                    if (!space.admissible(scratch.positions[static_cast<std::size_t>(i)])) continue;
-                }
-                best = i;
-                screened = top[static_cast<std::size_t>(r)].first;
-                screened_exactly = true;
-                break;
-            }
-        } else {
-            generate(space, axis, p.n, scratch.positions.data());
-            // Only candidates that beat the current quality matter; without an
-            // admissible() check only the winner does (no next best is needed).
-            eval.batch(scratch.positions.data(), count, scratch.qualities.data(), result.quality, !constrained);
-            best = argmax(scratch.qualities, count);
-            if constexpr (constrained) {
-                // Spaces that constrain where a vertex may go (e.g. near the input
-                // surface) are asked lazily: only the winner, then the next best.
-                while (scratch.qualities[static_cast<std::size_t>(best)] > result.quality &&
-                       !space.admissible(scratch.positions[static_cast<std::size_t>(best)])) {
-                    scratch.qualities[static_cast<std::size_t>(best)] = -std::numeric_limits<double>::infinity();
-                    best = argmax(scratch.qualities, count);
-                }
-            }
-            screened = scratch.qualities[static_cast<std::size_t>(best)];
-            if constexpr (requires { Evaluator::kExactBatch; }) screened_exactly = Evaluator::kExactBatch;
-        }
-        // The screened winner is accepted only if it strictly improves in full precision.
-        const double verified = best < 0 || !(screened > -std::numeric_limits<double>::infinity()) ? result.quality
-                                : screened_exactly ? screened
-                                                   : eval.exact(scratch.positions[static_cast<std::size_t>(best)]);
+        const LevelBest best = best_of_level(space, eval, axis, p.n, result.quality, scratch);
+        // The winner is accepted only if it strictly improves in full precision.
+        const double verified = best.index < 0 || !(best.value > -std::numeric_limits<double>::infinity()) ? result.quality
+                                : best.exact ? best.value
+                                             : eval.exact(scratch.positions[static_cast<std::size_t>(best.index)]);
         if (verified > result.quality) {
             result.improved = true;
             result.quality = verified;
-            result.position = scratch.positions[static_cast<std::size_t>(best)];
+            result.position = scratch.positions[static_cast<std::size_t>(best.index)];
             bool border = false;
-            int rest = best;
-            for (int k = D - 1; k >= 0; --k) {
+            for (int k = D - 1, rest = best.index; k >= 0; --k, rest /= p.n) {
                 const int i = rest % p.n;
-                rest /= p.n;
                 center[k] += half[k] * unit[static_cast<std::size_t>(i)];
                 border = border || i == 0 || i == p.n - 1;
             }
