@@ -85,7 +85,7 @@ py::dict optimize_mesh(Mesh& mesh, const py::object& options, const py::kwargs& 
     {
         // Other Python threads run meanwhile; they must not change this mesh.
         py::gil_scoped_release release;
-        report = dmo::optimize(mesh, o);
+        report = dmo::optimize(mesh, o).report;
     }
     return report_dict(report);
 }

@@ -161,25 +161,20 @@ int run_optimize(const OptimizeArgs& a) {
     if (!a.surface.empty()) o.surface = std::make_shared<dmo::GivenSurface>(dmo::GivenSurface::parse(a.surface));
     o.progress = progress_line(!a.quiet);
 
-    // The input's summary only (the per-element values are not kept through the
-    // optimisation), from the qualities the optimizer evaluates anyway.
-    dmo::QualityStats before;
-    o.initial_qualities = [&](std::span<const double> q) { before = dmo::summarize(q, a.histogram); };
-    std::optional<std::vector<std::int32_t>> surface;  // for the geometry report, from the optimizer's topology
-    o.surface_triangles = [&](std::span<const std::int32_t> t) { surface.emplace(t.begin(), t.end()); };
-    // The output's element qualities (written with it): for tets and planar
-    // meshes the optimizer's final values are element_qualities() of the output.
-    const bool own_final = frame.type == dmo::ElementType::Tetrahedron || frame.planar;
-    std::vector<double> q_after;
-    if (own_final) o.final_qualities = [&](std::vector<double> q) { q_after = std::move(q); };
     const std::vector<dmo::Vec3> input_points = mesh.points;  // for the geometry report (not a whole copy)
-    const dmo::OptimizeReport r = [&] {
+    dmo::OptimizeResult result = [&] {
         try {
             return dmo::optimize(mesh, o);
         } catch (const dmo::InputError& e) {
             throw dmo::InputError(a.io.input + ": " + e.what());  // name the file
         }
     }();
+    const dmo::OptimizeReport& r = result.report;
+    const dmo::QualityStats before = dmo::summarize(result.quality_before, a.histogram);
+    // The output's element qualities (written with it): for tets and planar
+    // meshes the optimizer's final values are element_qualities() of the output.
+    const bool own_final = frame.type == dmo::ElementType::Tetrahedron || frame.planar;
+    std::vector<double> q_after = std::move(result.quality_after);
     if (!own_final || q_after.size() != mesh.count_of(frame.type)) q_after = dmo::element_qualities(mesh, frame, o.metric);
     // timing.seconds: everything between reading the input and writing the output.
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -194,7 +189,7 @@ int run_optimize(const OptimizeArgs& a) {
     // The report's measurements, after the output is safe.
     const dmo::QualityStats after = dmo::summarize(q_after, a.histogram);
     const dmo::GeometryChange geometry =
-        surface ? dmo::compare_geometry(input_points, mesh, *surface) : dmo::compare_geometry(input_points, mesh);
+        dmo::compare_geometry(input_points, mesh, result.surface_triangles);
     const double write_seconds = std::chrono::duration<double>(write_end - write_start).count(),
                  report_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_end).count();
 

@@ -86,28 +86,6 @@ struct OptimizeOptions {
     bool active_set = true;             ///< re-optimise only vertices whose one-ring moved (exact)
     /// Called after every sweep with (sweep, min quality, mean quality); may be empty.
     std::function<void(int, double, double)> progress;
-    /// Called once, before the first sweep, with the quality of every element of
-    /// the optimised type in the input's element order (the values
-    /// element_qualities() gives for the input; `user_metric`'s when set), so
-    /// that a caller summarising the input need not evaluate it again; may be empty.
-    std::function<void(std::span<const double>)> initial_qualities;
-    /// Called once, at the end, with the quality of every element at the output
-    /// positions in the input's element order, as the optimizer measured it: for
-    /// tet and planar meshes what element_qualities() gives for the result, so
-    /// that a caller summarising or writing them need not evaluate the output
-    /// again; for surface meshes each triangle measured against its input normal
-    /// (element_qualities() takes the triangle's own). By value: a caller may
-    /// keep the vector without a copy. It comes just before optimize() returns,
-    /// before the new positions are written into the caller's mesh. May be empty.
-    std::function<void(std::vector<double>)> final_qualities;
-    /// Called once, during the set-up, with the surface the geometry report
-    /// measures, in the input's vertex numbering (3 indices per triangle): a tet
-    /// mesh's boundary facets oriented outwards, a triangle mesh's triangles, each
-    /// quad as two triangles; the triangles surface_triangles() gives. A caller
-    /// comparing the geometry (compare_geometry) then need not derive the
-    /// topology again, which for tets costs as much as the optimiser's own set-up
-    /// step. May be empty.
-    std::function<void(std::span<const std::int32_t>)> surface_triangles;
 };
 
 struct SweepRecord {
@@ -146,9 +124,29 @@ struct OptimizeReport {
     std::vector<std::string> warnings;  ///< e.g. non-manifold vertices held fixed
 };
 
+/// What optimize() returns: the report, and what a caller summarising,
+/// writing or comparing the result would otherwise compute again.
+struct OptimizeResult {
+    OptimizeReport report;
+    /// The quality of every element of the optimised type, in the input's
+    /// element order, at the input positions (what element_qualities() gives
+    /// for the input; `user_metric`'s when set) ...
+    std::vector<double> quality_before;
+    /// ... and at the output positions, as the optimizer measured them: for tet
+    /// and planar meshes what element_qualities() gives for the result; for
+    /// surface meshes each triangle measured against its input normal
+    /// (element_qualities() takes the triangle's own).
+    std::vector<double> quality_after;
+    /// The surface the geometry report measures, in the input's vertex
+    /// numbering (3 indices per triangle): a tet mesh's boundary facets oriented
+    /// outwards, a triangle mesh's triangles, each quad as two triangles; what
+    /// surface_triangles() gives, without deriving the topology again.
+    std::vector<std::int32_t> surface_triangles;
+};
+
 /// Optimises the vertex positions of `mesh` in place; connectivity, ids and
 /// tags are untouched. Throws OptionError for invalid options and InputError
 /// for meshes it cannot optimise (with the reason).
-OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options = {});
+OptimizeResult optimize(Mesh& mesh, const OptimizeOptions& options = {});
 
 }  // namespace dmo

@@ -21,6 +21,10 @@
 namespace dmo {
 namespace {
 
+// The same candidate: the two paths map it by the same code, but the compiler
+// may fuse its multiply-adds differently in each (last bits only).
+bool same_candidate(const Vec3& a, const Vec3& b) { return norm(a - b) <= 1e-12 * (1.0 + norm(a)); }
+
 template <int D>
 FlatSpace<D> space_at(const Topology& t, const std::vector<Vec3>& p, std::int32_t v, const std::array<Vec3, D>& axes) {
     FlatSpace<D> s;
@@ -54,7 +58,7 @@ Agreement compare_paths(const Mesh& mesh, const std::array<Vec3, D>& axes, const
         ++a.vertices;
         const Vec3 pg = rg.improved ? rg.position : mesh.points[v];
         const Vec3 pf = rf.improved ? rf.position : mesh.points[v];
-        if (pg == pf) continue;
+        if (same_candidate(pg, pf)) continue;
         ++a.differing;
         a.worst_gap = std::max(a.worst_gap, std::abs(general.exact(pg) - general.exact(pf)));
     }
@@ -112,7 +116,7 @@ TEST(FastPath, SurfaceTriangleChoicesMatchGeneralPath) {
         const auto rf = search_vertex(space, fast, params, scratch);
         const Vec3 pg = rg.improved ? rg.position : mesh.points[v];
         const Vec3 pf = rf.improved ? rf.position : mesh.points[v];
-        if (pg == pf) continue;
+        if (same_candidate(pg, pf)) continue;
         ++differing;
         worst_gap = std::max(worst_gap, std::abs(general.exact(pg) - general.exact(pf)));
     }

@@ -19,7 +19,7 @@ TEST(GivenSurface, SphereVerticesStayOnTheSphere) {
     const double before = min_of(element_qualities(m, Metric::MeanRatio));
     OptimizeOptions o;
     o.surface = std::make_shared<GivenSurface>(GivenSurface::sphere({0, 0, 0}, 1.0));
-    const OptimizeReport r = optimize(m, o);
+    const OptimizeReport r = optimize(m, o).report;
     for (const Vec3& p : m.points) EXPECT_NEAR(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), 1.0, 1e-12);
     EXPECT_GT(min_of(element_qualities(m, Metric::MeanRatio)), before + 0.1);
     EXPECT_EQ(r.inverted_after, 0u);

@@ -37,7 +37,7 @@ TEST(Optimizer, TetInteriorImprovesMonotonicallyAndKeepsBoundary) {
     const Mesh input = m;
     OptimizeOptions o = quick(4);
     o.boundary = BoundaryMode::Fixed;
-    const OptimizeReport r = optimize(m, o);
+    const OptimizeReport r = optimize(m, o).report;
     double previous = min_quality(input);
     for (const SweepRecord& s : r.history) {
         EXPECT_GE(s.min_quality, previous);
@@ -70,7 +70,7 @@ TEST(Optimizer, PlanarTrianglesSlideAlongBoundaryAndKeepCorners) {
     }
     const Mesh input = m;
     OptimizeOptions o = quick(5);
-    const OptimizeReport r = optimize(m, o);
+    const OptimizeReport r = optimize(m, o).report;
     EXPECT_EQ(r.vertices.corners, 4u);
     EXPECT_GT(r.vertices.boundary_sliding, 30u);
     std::size_t slid = 0;
@@ -119,9 +119,9 @@ TEST(Optimizer, IdenticalForOneAndTwoThreads) {
         o.depth = 1;
         o.boundary = kind == 0 ? BoundaryMode::Fixed : BoundaryMode::Slide;
         o.threads = 1;
-        const OptimizeReport ra = optimize(a, o);
+        const OptimizeReport ra = optimize(a, o).report;
         o.threads = 2;
-        const OptimizeReport rb = optimize(b, o);
+        const OptimizeReport rb = optimize(b, o).report;
         EXPECT_EQ(rb.threads, 2);
         EXPECT_EQ(a.points, b.points);
         EXPECT_EQ(ra.vertex_updates, rb.vertex_updates);
@@ -134,9 +134,9 @@ TEST(Optimizer, ActiveSetChangesNothingButWork) {
     Mesh b = a;
     OptimizeOptions o = quick(8);
     o.active_set = true;
-    const OptimizeReport ra = optimize(a, o);
+    const OptimizeReport ra = optimize(a, o).report;
     o.active_set = false;
-    const OptimizeReport rb = optimize(b, o);
+    const OptimizeReport rb = optimize(b, o).report;
     EXPECT_EQ(a.points, b.points);
     EXPECT_LE(ra.vertex_updates, rb.vertex_updates);
 }
@@ -148,9 +148,9 @@ TEST(Optimizer, FocusSpendsLaterSweepsOnTheWorstVertices) {
     o.boundary = BoundaryMode::Fixed;
     Mesh all = input, focused = input;
     o.focus = 0;
-    const OptimizeReport ra = optimize(all, o);
+    const OptimizeReport ra = optimize(all, o).report;
     o.focus = 0.1;
-    const OptimizeReport rf = optimize(focused, o);
+    const OptimizeReport rf = optimize(focused, o).report;
     EXPECT_EQ(rf.history[0].updates, ra.history[0].updates);  // the first sweep visits every vertex
     ASSERT_GE(rf.history.size(), 2u);
     EXPECT_LT(rf.history[1].updates, ra.history[1].updates / 2);
@@ -165,14 +165,14 @@ TEST(Optimizer, MinImprovementSkipsSmallMoves) {
     OptimizeOptions o = quick(1);
     o.boundary = BoundaryMode::Fixed;
     Mesh a = input, b = input, c = input;
-    const OptimizeReport any = optimize(a, o);
+    const OptimizeReport any = optimize(a, o).report;
     o.min_improvement = 0.02;
-    const OptimizeReport some = optimize(b, o);
+    const OptimizeReport some = optimize(b, o).report;
     EXPECT_LT(some.history[0].moved, any.history[0].moved);
     EXPECT_GT(some.history[0].moved, 0u);
     EXPECT_GE(min_quality(b), min_quality(input));
     o.min_improvement = 10.0;  // no mean-ratio gain can exceed 1
-    const OptimizeReport none = optimize(c, o);
+    const OptimizeReport none = optimize(c, o).report;
     EXPECT_EQ(none.history[0].moved, 0u);
     EXPECT_EQ(c.points, input.points);
 }
@@ -184,7 +184,7 @@ TEST(Optimizer, MirroredTetConventionIsDetected) {
     const Mesh b_input = b;
     OptimizeOptions o = quick(2);
     o.boundary = BoundaryMode::Fixed;
-    const OptimizeReport rb = optimize(b, o);
+    const OptimizeReport rb = optimize(b, o).report;
     optimize(a, o);
     EXPECT_EQ(rb.inverted_before, 0u);
     EXPECT_EQ(a.points, b.points);
@@ -196,7 +196,7 @@ TEST(Optimizer, MirroredTetConventionIsDetected) {
 // exactly what element_qualities() gives for the input, the final ones for
 // the output (tets and planar meshes, bit for bit); a surface triangle
 // measured against its input normal is at most its quality against its own.
-TEST(Optimizer, QualityCallbacksGiveTheElementQualities) {
+TEST(Optimizer, ResultQualitiesAreTheElementQualities) {
     Mesh mirrored = test::jittered_tet_cube(3, 0.3);
     for (std::size_t e = 0; e < mirrored.blocks[0].size(); ++e)
         std::swap(mirrored.blocks[0].nodes[4 * e + 1], mirrored.blocks[0].nodes[4 * e + 2]);
@@ -208,19 +208,9 @@ TEST(Optimizer, QualityCallbacksGiveTheElementQualities) {
             Mesh m = input;
             OptimizeOptions o = quick(2);
             o.metric = metric;
-            int initial_calls = 0, final_calls = 0;
-            std::vector<double> initial, final;
-            o.initial_qualities = [&](std::span<const double> q) {
-                ++initial_calls;
-                initial.assign(q.begin(), q.end());
-            };
-            o.final_qualities = [&](std::vector<double> q) {
-                ++final_calls;
-                final = std::move(q);
-            };
-            optimize(m, o);
-            EXPECT_EQ(initial_calls, 1);
-            EXPECT_EQ(final_calls, 1);
+            const OptimizeResult result = optimize(m, o);
+            const std::vector<double>& initial = result.quality_before;
+            const std::vector<double>& final = result.quality_after;
             const std::vector<double> before = element_qualities(input, metric), after = element_qualities(m, metric);
             EXPECT_EQ(initial, before) << metric_name(metric);
             ASSERT_EQ(final.size(), after.size());
@@ -254,14 +244,7 @@ TEST(Optimizer, SurfaceTrianglesAreTheInputsSurface) {
     for (const Mesh& input : meshes) {
         Mesh m = input;
         OptimizeOptions o = quick(2);
-        int calls = 0;
-        std::vector<std::int32_t> seen;
-        o.surface_triangles = [&](std::span<const std::int32_t> t) {
-            ++calls;
-            seen.assign(t.begin(), t.end());
-        };
-        optimize(m, o);
-        EXPECT_EQ(calls, 1);
+        const std::vector<std::int32_t> seen = optimize(m, o).surface_triangles;
         const std::vector<std::int32_t> derived = surface_triangles(input);
         ASSERT_FALSE(derived.empty());
         EXPECT_EQ(canonical(seen), canonical(derived));
@@ -307,7 +290,7 @@ TEST(Optimizer, ElementNamingAVertexTwiceIsHarmless) {
         const double before = min_quality(*m);
         OptimizeOptions o = quick(2);
         try {
-            const OptimizeReport r = optimize(*m, o);
+            const OptimizeReport r = optimize(*m, o).report;
             EXPECT_GE(min_quality(*m), before);
             EXPECT_GT(r.vertex_updates, 0u);
             EXPECT_GT(r.vertices.non_manifold, 0u);
@@ -323,7 +306,7 @@ TEST(Optimizer, UntanglesAnInvertedTriangle) {
     m.points[static_cast<std::size_t>(3 * 7 + 3)][0] += 0.25;
     ASSERT_LE(min_quality(m), 0.0);
     OptimizeOptions o;
-    const OptimizeReport r = optimize(m, o);
+    const OptimizeReport r = optimize(m, o).report;
     EXPECT_GT(r.inverted_before, 0u);
     EXPECT_EQ(r.inverted_after, 0u);
     EXPECT_GT(min_quality(m), 0.5);
@@ -350,7 +333,7 @@ TEST(Optimizer, NonManifoldEdgeIsHeldFixedWithWarning) {
     m.blocks.push_back(b);
     OptimizeOptions o;
     OptimizeReport r;
-    EXPECT_NO_THROW(r = optimize(m, o));
+    EXPECT_NO_THROW(r = optimize(m, o).report);
     EXPECT_FALSE(r.warnings.empty());
     EXPECT_EQ(m.points[0], (Vec3{0, 0, 0}));
     EXPECT_EQ(m.points[1], (Vec3{1, 0, 0}));
@@ -360,7 +343,7 @@ TEST(Optimizer, ConvergesBeforeTheCap) {
     Mesh m = test::jittered_square(6, 0.3, false);
     OptimizeOptions o;
     o.max_iterations = 200;
-    const OptimizeReport r = optimize(m, o);
+    const OptimizeReport r = optimize(m, o).report;
     EXPECT_LT(r.iterations, 200);
     EXPECT_NE(r.stop_reason, "iteration cap");
 }

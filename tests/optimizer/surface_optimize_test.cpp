@@ -67,7 +67,7 @@ Mesh jittered_cube_surface(int n) {
 TEST(SurfaceOptimize, CubeSurfaceKeepsCornersEdgesAndFaces) {
     Mesh m = jittered_cube_surface(8);
     const Mesh input = m;
-    const OptimizeReport r = optimize(m, OptimizeOptions{});
+    const OptimizeReport r = optimize(m, OptimizeOptions{}).report;
     EXPECT_EQ(r.vertices.corners, 8u);
     EXPECT_GT(r.vertices.feature, 50u);
     std::size_t moved = 0;
@@ -88,7 +88,7 @@ TEST(SurfaceOptimize, CubeSurfaceKeepsCornersEdgesAndFaces) {
 TEST(SurfaceOptimize, SphereSurfaceStaysCloseToTheSphere) {
     Mesh m = test::jittered_icosphere(3, 0.3);
     const Mesh input = m;
-    const OptimizeReport r = optimize(m, OptimizeOptions{});
+    const OptimizeReport r = optimize(m, OptimizeOptions{}).report;
     EXPECT_EQ(r.vertices.surface, m.points.size());
     double worst = 0;
     for (const Vec3& p : m.points) worst = std::max(worst, std::abs(norm(p) - 1.0));
@@ -153,7 +153,7 @@ TEST(SurfaceOptimize, SlidingTetBoundaryBeatsFixedAndKeepsTheCube) {
     optimize(fixed, o);
     o.boundary = BoundaryMode::Slide;
     o.boundary_offset = false;  // flat faces stay exactly flat
-    const OptimizeReport r = optimize(slide, o);
+    const OptimizeReport r = optimize(slide, o).report;
     // With the normal offset, face vertices may leave their plane, by at most the tolerance.
     o.boundary_offset = true;
     optimize(offset, o);
@@ -213,10 +213,10 @@ TEST(SurfaceOptimize, ReferenceSeamsBecomeFeatureCurves) {
     for (std::uint8_t s : on_seam_side) seam_vertices += s == 3;
     ASSERT_GT(seam_vertices, 10u);
     const Mesh input = m;
-    const OptimizeReport tagged = optimize(m, {});
+    const OptimizeReport tagged = optimize(m, {}).report;
     EXPECT_EQ(tagged.vertices.feature + tagged.vertices.corners, seam_vertices);
     EXPECT_GT(tagged.vertices.feature, 0u);
-    const OptimizeReport untagged = optimize(same, {});
+    const OptimizeReport untagged = optimize(same, {}).report;
     EXPECT_EQ(untagged.vertices.feature, 0u);
     // Seam vertices end on an input seam edge (a segment between two seam vertices).
     std::vector<std::array<std::int32_t, 2>> seam_edges;

@@ -155,7 +155,7 @@ TEST_P(FoldedMeshes, NoBlowUpNoNewInversionMinimumKeptThreadIndependent) {
     o.boundary = c.mode;
     o.threads = 1;
     Mesh one = input;
-    const OptimizeReport r = optimize(one, o);
+    const OptimizeReport r = optimize(one, o).report;
     o.threads = 2;
     Mesh two = input;
     optimize(two, o);
@@ -221,7 +221,7 @@ TEST(Untangling, CentreVertexOutsideTheCubeComesBack) {
     m.points[static_cast<std::size_t>(test::grid_index(1, 1, 1, 2))] = {1.3, 0.5, 0.5};
     OptimizeOptions o;
     o.boundary = BoundaryMode::Fixed;
-    const OptimizeReport r = optimize(m, o);
+    const OptimizeReport r = optimize(m, o).report;
     EXPECT_GT(r.inverted_before, 0u);
     EXPECT_EQ(r.inverted_after, 0u);
     const Vec3 p = m.points[static_cast<std::size_t>(test::grid_index(1, 1, 1, 2))];
@@ -242,7 +242,7 @@ TEST(Untangling, FoldedSurfaceTriangleCountsAsInverted) {
     // Within the default distance bound the fold may stay (it is part of the
     // input surface the bound refers to); it never grows.
     Mesh out = f;
-    OptimizeReport r = optimize(out, {});
+    OptimizeReport r = optimize(out, {}).report;
     EXPECT_GT(r.inverted_before, 0u);
     EXPECT_LE(r.inverted_after, r.inverted_before);
     // Allowed to leave the folded input surface, the vertex unfolds it.
@@ -250,7 +250,7 @@ TEST(Untangling, FoldedSurfaceTriangleCountsAsInverted) {
     loose.surface_tolerance = 10;
     loose.surface_tolerance_diagonal = 1;
     out = f;
-    r = optimize(out, loose);
+    r = optimize(out, loose).report;
     EXPECT_EQ(r.inverted_after, 0u);
     EXPECT_EQ(inverted(element_qualities(out, Metric::MeanRatio)), 0u);
 }
