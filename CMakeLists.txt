@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 option(DMO_BUILD_TESTS "Build the test suite" ON)
 option(DMO_BUILD_APPS "Build the dmo command-line tool" ON)
@@ -50,7 +51,10 @@ add_library(dmo STATIC ${DMO_SOURCES})
 add_library(dmo::dmo ALIAS dmo)
 target_include_directories(dmo PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(dmo PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen dmo_warnings)
+# Build-only dependencies stay out of the installed package: the warning flags,
+# and Eigen, header-only and compiled into the library.
+target_link_libraries(dmo PUBLIC OpenMP::OpenMP_CXX
+                          PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:dmo_warnings>)
 target_compile_definitions(dmo PUBLIC DMO_VERSION="${PROJECT_VERSION}")
 
 # zlib (optional): lets the VTU reader decode zlib-compressed data arrays,
@@ -60,6 +64,9 @@ if(ZLIB_FOUND)
   target_link_libraries(dmo PRIVATE ZLIB::ZLIB)
   target_compile_definitions(dmo PRIVATE DMO_HAVE_ZLIB)
 endif()
+
+# cmake --install: library, headers, CMake package and pkg-config file.
+include(cmake/DmoInstall.cmake)
 
 if(DMO_BUILD_APPS)
   add_subdirectory(apps)

@@ -16,4 +16,7 @@ if(DMO_MIMALLOC AND NOT DMO_SANITIZE)
     message(STATUS "mimalloc not found: the dmo tool uses the system allocator (apt-get install libmimalloc-dev)")
   endif()
 endif()
-install(TARGETS dmo_cli RUNTIME DESTINATION bin)
+install(TARGETS dmo_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/docs/dmo.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/dmo/completion.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dmo)

@@ -15,6 +15,10 @@ if(DMO_BUILD_APPS)
   add_test(NAME cli_end_to_end
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:dmo_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
+  # The man page and the bash completion against the CLI's own --help.
+  add_test(NAME cli_docs_completion
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_test.sh $<TARGET_FILE:dmo_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_docs_completion PROPERTIES TIMEOUT 60)
   find_program(DMO_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(DMO_PYTHON3)
     add_test(NAME io_meshio_cross_check
