@@ -1,0 +1,51 @@
+"""Builds the `dmo` extension module for pip: configures the CMake project
+with only the library and the bindings, builds the dmo_python target and
+copies the module into the wheel. The version is the CMake project's.
+
+DMO_CMAKE_ARGS adds configure arguments (e.g. "-DDMO_NATIVE=ON");
+CMAKE_BUILD_PARALLEL_LEVEL sets the build jobs (default: all cores).
+"""
+import os
+import pathlib
+import re
+import shlex
+import subprocess
+import sys
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+ROOT = pathlib.Path(__file__).resolve().parent
+
+
+def project_version():
+    text = (ROOT / "CMakeLists.txt").read_text(encoding="utf-8")
+    match = re.search(r"project\(dmo VERSION ([0-9.]+)", text)
+    if not match:
+        raise RuntimeError("CMakeLists.txt: no 'project(dmo VERSION ...)' line")
+    return match.group(1)
+
+
+class CMakeBuild(build_ext):
+    def build_extension(self, ext):
+        build = pathlib.Path(self.build_temp).resolve() / "cmake"
+        configure = ["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
+                     "-DDMO_BUILD_TESTS=OFF", "-DDMO_BUILD_APPS=OFF", "-DDMO_BUILD_PYTHON=ON",
+                     f"-DPython3_EXECUTABLE={sys.executable}"]
+        configure += shlex.split(os.environ.get("DMO_CMAKE_ARGS", ""))
+        subprocess.run(configure, check=True)
+        jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL") or str(os.cpu_count() or 1)
+        subprocess.run(["cmake", "--build", str(build), "--target", "dmo_python", "-j", jobs], check=True)
+        # The module is built into <build>/python (python/CMakeLists.txt).
+        built = build / "python" / pathlib.Path(self.get_ext_filename(ext.name)).name
+        if not built.is_file():
+            raise RuntimeError(f"{built}: the CMake build made no extension module there "
+                               "(are pybind11-dev and python3-dev installed?)")
+        target = pathlib.Path(self.get_ext_fullpath(ext.name))
+        target.parent.mkdir(parents=True, exist_ok=True)
+        self.copy_file(str(built), str(target))
+
+
+setup(version=project_version(),
+      ext_modules=[Extension("dmo", sources=[])],
+      cmdclass={"build_ext": CMakeBuild})
