@@ -34,13 +34,15 @@ class CMakeBuild(build_ext):
                      f"-DPython3_EXECUTABLE={sys.executable}"]
         configure += shlex.split(os.environ.get("DMO_CMAKE_ARGS", ""))
         subprocess.run(configure, check=True)
+        if not (build / "python").is_dir():  # the top CMakeLists.txt skipped the bindings
+            raise RuntimeError("CMake found no pybind11 or Python headers for "
+                               f"{sys.executable}: apt-get install pybind11-dev python3-dev")
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL") or str(os.cpu_count() or 1)
         subprocess.run(["cmake", "--build", str(build), "--target", "dmo_python", "-j", jobs], check=True)
         # The module is built into <build>/python (python/CMakeLists.txt).
         built = build / "python" / pathlib.Path(self.get_ext_filename(ext.name)).name
         if not built.is_file():
-            raise RuntimeError(f"{built}: the CMake build made no extension module there "
-                               "(are pybind11-dev and python3-dev installed?)")
+            raise RuntimeError(f"{built}: the CMake build made no extension module there")
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
         self.copy_file(str(built), str(target))
