@@ -13,7 +13,6 @@
 # Usage: scripts/check-install.sh [BUILD_DIR]   (--no-python skips step 4)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ROOT="$PWD"
 PYTHON_CHECK=1
 BUILD="build/ci"
 for arg in "$@"; do
