@@ -69,7 +69,7 @@ cat >"$T/pc.cpp" <<'CPP'
 int main(int argc, char** argv) {
     if (argc != 2) return 2;
     dmo::Mesh mesh = dmo::read_mesh(argv[1]);
-    const dmo::OptimizeReport report = dmo::optimize(mesh);
+    const dmo::OptimizeReport report = dmo::optimize(mesh).report;
     std::printf("%zu sweeps, %zu inverted\n", static_cast<std::size_t>(report.iterations), report.inverted_after);
     return report.iterations > 0 ? 0 : 1;
 }

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
         const double before = min_quality(mesh);
         dmo::OptimizeOptions options;
         options.boundary = dmo::BoundaryMode::Fixed;
-        const dmo::OptimizeReport report = dmo::optimize(mesh, options);
+        const dmo::OptimizeReport report = dmo::optimize(mesh, options).report;
         const double after = min_quality(mesh);
         std::printf("min quality %.4f -> %.4f (%d sweeps, %zu elements)\n", before, after, report.iterations,
                     mesh.count_of(dmo::ElementType::Triangle));
