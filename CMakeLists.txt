@@ -46,23 +46,41 @@ if(DMO_NATIVE)
   add_compile_options(-march=native)
 endif()
 
-file(GLOB DMO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
-add_library(dmo STATIC ${DMO_SOURCES})
+# One library per layer (scripts/check-layers.sh checks that includes only go
+# downwards); each links only the layers below it, so a library user who
+# needs no file formats links dmo::optimizer without dmo::io. dmo::dmo is all
+# of them. The internal headers (src/) are private to the layers.
+set(DMO_LAYERS mesh metrics geometry io surface optimizer)
+function(dmo_add_layer name)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(dmo_${name} STATIC ${sources})
+  add_library(dmo::${name} ALIAS dmo_${name})
+  set_target_properties(dmo_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(dmo_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                         PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  # Build-only dependencies stay out of the installed package: the warning flags.
+  target_link_libraries(dmo_${name} PUBLIC ${ARGN} OpenMP::OpenMP_CXX PRIVATE $<BUILD_INTERFACE:dmo_warnings>)
+endfunction()
+dmo_add_layer(mesh)
+dmo_add_layer(metrics dmo_mesh)
+dmo_add_layer(geometry dmo_mesh)
+dmo_add_layer(io dmo_mesh)
+dmo_add_layer(surface dmo_geometry dmo_metrics dmo_mesh)
+dmo_add_layer(optimizer dmo_surface dmo_geometry dmo_metrics dmo_mesh)
+# Eigen (header-only) fits the surface patches; compiled into the library.
+target_link_libraries(dmo_surface PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+target_compile_definitions(dmo_mesh PUBLIC DMO_VERSION="${PROJECT_VERSION}")
+
+add_library(dmo INTERFACE)
 add_library(dmo::dmo ALIAS dmo)
-target_include_directories(dmo PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-                               PRIVATE ${PROJECT_SOURCE_DIR}/src)
-# Build-only dependencies stay out of the installed package: the warning flags,
-# and Eigen, header-only and compiled into the library.
-target_link_libraries(dmo PUBLIC OpenMP::OpenMP_CXX
-                          PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:dmo_warnings>)
-target_compile_definitions(dmo PUBLIC DMO_VERSION="${PROJECT_VERSION}")
+target_link_libraries(dmo INTERFACE dmo_optimizer dmo_io)
 
 # zlib (optional): lets the VTU reader decode zlib-compressed data arrays,
 # which meshio and VTK write by default. Without it such files are rejected.
 find_package(ZLIB)
 if(ZLIB_FOUND)
-  target_link_libraries(dmo PRIVATE ZLIB::ZLIB)
-  target_compile_definitions(dmo PRIVATE DMO_HAVE_ZLIB)
+  target_link_libraries(dmo_io PRIVATE ZLIB::ZLIB)
+  target_compile_definitions(dmo_io PRIVATE DMO_HAVE_ZLIB)
 endif()
 
 # cmake --install: library, headers, CMake package and pkg-config file.
@@ -89,7 +107,9 @@ elseif(DMO_BUILD_PYTHON)
     find_package(pybind11 CONFIG QUIET)
   endif()
   if(Python3_FOUND AND pybind11_FOUND)
-    set_target_properties(dmo PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    foreach(layer ${DMO_LAYERS})
+      set_target_properties(dmo_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    endforeach()
     add_subdirectory(python)
   else()
     message(STATUS "pybind11 or the Python headers not found: Python bindings skipped "

@@ -1,12 +1,18 @@
-# Install rules of the library: the static archive, the public headers, an
-# exported CMake package (find_package(dmo) gives dmo::dmo) and a pkg-config
-# file. The CLI, its man page and its completion are installed by apps/.
+# Install rules of the library: the static archive of each layer, the public
+# headers, an exported CMake package (find_package(dmo) gives dmo::dmo, and
+# each layer as dmo::<layer>) and a pkg-config file. The CLI, its man page and
+# its completion are installed by apps/.
 #
-# DMO_INSTALL_TARGETS is the one list of exported library targets: a library
-# split into several targets lists each here (exported as dmo::<name>).
+# DMO_INSTALL_TARGETS is the one list of exported library targets.
 include(CMakePackageConfigHelpers)
 
 set(DMO_INSTALL_TARGETS dmo)
+set(DMO_PC_LAYER_LIBS "")
+# The layers top down: the link order a static library needs.
+foreach(layer optimizer surface io geometry metrics mesh)
+  list(APPEND DMO_INSTALL_TARGETS dmo_${layer})
+  string(APPEND DMO_PC_LAYER_LIBS " -ldmo_${layer}")
+endforeach()
 set(DMO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/dmo)
 
 install(TARGETS ${DMO_INSTALL_TARGETS} EXPORT dmoTargets

@@ -11,9 +11,11 @@ endif()
 # readers. UBSan findings abort (no recovery) so libFuzzer reports them as crashes.
 # _GLIBCXX_ASSERTIONS turns out-of-range std::vector/std::string indexing into aborts.
 set(DMO_FUZZ_SANITIZERS address,undefined)
-target_compile_options(dmo PRIVATE -fsanitize=fuzzer-no-link,${DMO_FUZZ_SANITIZERS} -fno-sanitize-recover=all
-                                   -fno-omit-frame-pointer -g)
-target_compile_definitions(dmo PRIVATE _GLIBCXX_ASSERTIONS)
+foreach(layer ${DMO_LAYERS})
+  target_compile_options(dmo_${layer} PRIVATE -fsanitize=fuzzer-no-link,${DMO_FUZZ_SANITIZERS} -fno-sanitize-recover=all
+                                              -fno-omit-frame-pointer -g)
+  target_compile_definitions(dmo_${layer} PRIVATE _GLIBCXX_ASSERTIONS)
+endforeach()
 
 foreach(fmt off obj ply stl medit gmsh jigsaw vtk vtu tetgen)
   add_executable(fuzz_${fmt} fuzz_reader.cpp)

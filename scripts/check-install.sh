@@ -32,11 +32,13 @@ if [ ! -f "$BUILD/CMakeCache.txt" ]; then
     cmake --preset ci >/dev/null
 fi
 step "build and install $BUILD into a temporary prefix"
-cmake --build "$BUILD" --target dmo dmo_cli -j2 >/dev/null
+cmake --build "$BUILD" --target dmo_optimizer dmo_io dmo_cli -j2 >/dev/null
 PREFIX="$T/prefix"
 cmake --install "$BUILD" --prefix "$PREFIX" >"$T/install.log"
-libdir="$(dirname "$(find "$PREFIX" -name libdmo.a | head -n 1)")"
-[ -f "$libdir/libdmo.a" ] || fail "no libdmo.a installed"
+libdir="$(dirname "$(find "$PREFIX" -name libdmo_mesh.a | head -n 1)")"
+for layer in mesh metrics geometry io surface optimizer; do
+    [ -f "$libdir/libdmo_$layer.a" ] || fail "not installed: libdmo_$layer.a"
+done
 for f in "$libdir/cmake/dmo/dmoConfig.cmake" "$libdir/cmake/dmo/dmoConfigVersion.cmake" \
          "$libdir/cmake/dmo/dmoTargets.cmake" "$libdir/pkgconfig/dmo.pc" \
          "$PREFIX/bin/dmo" "$PREFIX/share/man/man1/dmo.1" "$PREFIX/share/bash-completion/completions/dmo"; do

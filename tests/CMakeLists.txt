@@ -34,3 +34,6 @@ if(TARGET dmo_python)
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_bindings.py)
   set_tests_properties(python_bindings PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
+
+# The source layers include only downwards (scripts/check-layers.sh).
+add_test(NAME source_layers COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)

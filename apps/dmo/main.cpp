@@ -20,11 +20,11 @@
 #include <optional>
 
 #include "dmo/error.hpp"
-#include "dmo/geometry.hpp"
+#include "dmo/geometry_change.hpp"
 #include "dmo/io.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
-#include "dmo/surface.hpp"
+#include "dmo/given_surface.hpp"
 #include "allocator.hpp"
 #include "report_json.hpp"
 

@@ -59,6 +59,19 @@ struct Mesh {
     std::size_t count_of(ElementType type) const;
 };
 
+/// Orientation the quality of a mesh is measured in: tets whose file uses the
+/// other handedness (total signed volume < 0) are measured mirrored, and
+/// planar 2D elements along the plane normal that makes the total area positive.
+struct MeshFrame {
+    ElementType type = ElementType::Triangle;
+    bool planar = false;     ///< 2D elements that all lie in one plane
+    Vec3 normal{0, 0, 1};    ///< plane normal for planar meshes
+    bool mirrored = false;   ///< tets stored in the left-handed convention
+};
+
+/// Detects element type, planarity and orientation convention of `mesh`.
+MeshFrame detect_frame(const Mesh& mesh);
+
 /// Checks structural validity: indices in range, finite coordinates, no empty
 /// mesh. Throws InputError naming `source`, the element or vertex and the problem.
 void validate(const Mesh& mesh, const std::string& source);

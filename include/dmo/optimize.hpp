@@ -14,7 +14,7 @@
 
 #include "dmo/metrics.hpp"
 #include "dmo/mesh.hpp"
-#include "dmo/surface.hpp"
+#include "dmo/given_surface.hpp"
 
 #include <memory>
 

@@ -23,19 +23,6 @@ struct QualityStats {
 /// Statistics of the given qualities with `bins` histogram bins.
 QualityStats summarize(std::span<const double> qualities, int bins = 10);
 
-/// Orientation the quality of a mesh is measured in: tets whose file uses the
-/// other handedness (total signed volume < 0) are measured mirrored, and
-/// planar 2D elements along the plane normal that makes the total area positive.
-struct MeshFrame {
-    ElementType type = ElementType::Triangle;
-    bool planar = false;     ///< 2D elements that all lie in one plane
-    Vec3 normal{0, 0, 1};    ///< plane normal for planar meshes
-    bool mirrored = false;   ///< tets stored in the left-handed convention
-};
-
-/// Detects element type, planarity and orientation convention of `mesh`.
-MeshFrame detect_frame(const Mesh& mesh);
-
 /// Quality of every element of the primary type, in file order. Surface
 /// elements (non-planar) are measured along their own normal, negated when
 /// they are folded over: when, in a consistent winding of their connected

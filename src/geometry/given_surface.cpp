@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "dmo/error.hpp"
-#include "dmo/surface.hpp"
+#include "dmo/given_surface.hpp"
 #include "mesh/vec.hpp"
 
 namespace dmo {

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "dmo/mesh.hpp"
-#include "dmo/quality.hpp"
 #include "mesh/vec.hpp"
 
 namespace dmo {

@@ -16,7 +16,7 @@
 
 #include "dmo/mesh.hpp"
 #include "mesh/vec.hpp"
-#include "dmo/surface.hpp"
+#include "dmo/given_surface.hpp"
 #include "optimizer/boundary_curves.hpp"
 #include "optimizer/surface_guard.hpp"
 #include "surface/surface_model.hpp"

@@ -12,7 +12,7 @@
 #include "mesh/surface_orientation.hpp"
 #include "mesh/vec.hpp"
 #include "optimizer/surface_roles.hpp"
-#include "parallel/coloring.hpp"
+#include "optimizer/coloring.hpp"
 
 namespace dmo {
 namespace {

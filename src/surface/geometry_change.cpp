@@ -1,4 +1,4 @@
-#include "dmo/geometry.hpp"
+#include "dmo/geometry_change.hpp"
 
 #include <algorithm>
 #include <cmath>

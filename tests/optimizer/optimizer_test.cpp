@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "dmo/error.hpp"
-#include "dmo/geometry.hpp"
+#include "dmo/geometry_change.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
 #include "support/test_meshes.hpp"

@@ -12,7 +12,7 @@
 #include "optimizer/problem.hpp"
 #include "optimizer/result_guard.hpp"
 #include "optimizer/vertex_search.hpp"
-#include "parallel/coloring.hpp"
+#include "optimizer/coloring.hpp"
 #include "support/test_meshes.hpp"
 
 namespace dmo {

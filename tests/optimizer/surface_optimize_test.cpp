@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "dmo/geometry.hpp"
+#include "dmo/geometry_change.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
 #include "geometry/point_triangle.hpp"

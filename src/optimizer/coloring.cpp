@@ -1,4 +1,4 @@
-#include "parallel/coloring.hpp"
+#include "optimizer/coloring.hpp"
 
 #include <algorithm>
 
