@@ -27,4 +27,7 @@ ElementType parse_element_type(const std::string& name);
 /// dmo.OptimizeOptions would be; an unknown name is a TypeError.
 OptimizeOptions with_options(const OptimizeOptions& base, const py::dict& values);
 
+/// The keyword arguments of dmo.optimize, for its docstring: one paragraph each, from the option table.
+std::string options_doc();
+
 }  // namespace dmo::python

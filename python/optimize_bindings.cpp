@@ -93,8 +93,8 @@ py::dict optimize_mesh(Mesh& mesh, const py::object& options, const py::kwargs& 
 }  // namespace
 
 void bind_optimize(py::module_& m) {
-    m.def("optimize", &optimize_mesh, py::arg("mesh"), py::arg("options") = py::none(),
-          R"doc(Moves the points of `mesh` in place to raise its minimum element quality.
+    // The docstring ends with the keyword arguments, from the option table; pybind11 keeps its pointer.
+    static const std::string doc = std::string(R"doc(Moves the points of `mesh` in place to raise its minimum element quality.
 
 optimize(mesh, options=None, **values): `options` is a dmo.OptimizeOptions or
 a dict, and keyword arguments override its fields, e.g.
@@ -111,7 +111,8 @@ corners, non_manifold, user_fixed), inverted_before, inverted_after,
 inverted_elements (0-based indices, in input order, of the elements still
 inverted), history
 (one dict per sweep: sweep, min_quality, mean_quality, updates, moved,
-max_relative_move, seconds) and warnings.)doc");
+max_relative_move, seconds) and warnings.)doc") + "\n\n" + options_doc();
+    m.def("optimize", &optimize_mesh, py::arg("mesh"), py::arg("options") = py::none(), doc.c_str());
 }
 
 }  // namespace dmo::python

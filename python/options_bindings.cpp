@@ -1,14 +1,19 @@
-// dmo.OptimizeOptions: the plain-value fields of dmo::OptimizeOptions (enums as
-// their names), keyword construction, and the Python progress callback.
+// dmo.OptimizeOptions: the Python entries of the option table (dmo/options.hpp)
+// as attributes (enums as their names), keyword construction, the Python
+// progress callback, and the table itself as dmo.OPTIONS.
 #include <algorithm>
+#include <deque>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
 #include "dmo/error.hpp"
+#include "dmo/option_fields.hpp"
 #include "dmo/optimize.hpp"
 
 namespace dmo::python {
@@ -16,17 +21,22 @@ namespace {
 
 using Options = OptimizeOptions;
 
-// Every name settable from Python, in declaration order: keyword arguments are
+// Every name settable from Python, in the table's order: keyword arguments are
 // checked against it (an unknown name is a TypeError, as for any Python call).
 std::vector<std::string>& option_names() {
     static std::vector<std::string> names;
     return names;
 }
 
-template <class T>
-void field(py::class_<Options>& cls, const char* name, T Options::*member, const char* doc) {
-    cls.def_readwrite(name, member, doc);
-    option_names().emplace_back(name);
+// An entry's docstring: its help, default and range.
+std::string doc(const OptionSpec& spec) {
+    switch (spec.type) {
+        case OptionType::Text: return std::string(spec.help) + ".";
+        case OptionType::Flag: return std::string(spec.help) + (spec.value != 0 ? " (default True)." : " (default False).");
+        case OptionType::Integer:
+        case OptionType::Real: break;
+    }
+    return option_help(spec) + "; within [" + format_option_value(spec.lo) + ", " + format_option_value(spec.hi) + "].";
 }
 
 // A Python callable as OptimizeOptions::progress. The library calls it between
@@ -87,52 +97,25 @@ std::string repr(const py::object& self) {
 }
 
 void bind_fields(py::class_<Options>& cls) {
-    cls.def_property(
-        "metric", [](const Options& o) { return metric_name(o.metric); },
-        [](Options& o, const std::string& name) { o.metric = parse_metric(name); },
-        "Quality metric whose minimum is maximised: one of dmo.METRICS (default 'mean_ratio').");
-    option_names().emplace_back("metric");
-    field(cls, "grid", &Options::grid, "Candidates per axis, 3..64 (default 8).");
-    field(cls, "depth", &Options::depth, "Grid shrinks per vertex update: depth + 1 grid levels (default 3).");
-    field(cls, "initial_scale", &Options::initial_scale,
-          "Initial grid half-extent as a fraction of the one-ring extent (default 0.5).");
-    field(cls, "max_recenters", &Options::max_recenters, "Bound on border re-centrings per vertex update (default 4).");
-    field(cls, "max_iterations", &Options::max_iterations, "Cap on sweeps over the mesh (default 100).");
-    field(cls, "tolerance", &Options::tolerance,
-          "Stop when no vertex moved more than this times its local edge length, or when for stall_sweeps "
-          "sweeps the minimum did not rise and the mean rose by less (default 1e-4).");
-    field(cls, "stall_sweeps", &Options::stall_sweeps, "Sweeps without gain before stopping (default 3).");
-    field(cls, "min_improvement", &Options::min_improvement,
-          "A vertex moves only if its quality rises by more than this; 0 = any strict improvement (default 0).");
-    field(cls, "focus", &Options::focus,
-          "After the first sweep only vertices below the current minimum + focus are optimised; "
-          "<= 0: every vertex every sweep (default 0.1).");
-    cls.def_property(
-        "boundary", [](const Options& o) { return boundary_name(o.boundary); },
-        [](Options& o, const std::string& name) { o.boundary = parse_boundary(name); },
-        "'slide' (default): boundary vertices move along the boundary / estimated surface, corners stay; "
-        "'fixed': boundary vertices never move.");
-    option_names().emplace_back("boundary");
-    field(cls, "surface_tolerance", &Options::surface_tolerance,
-          "Surface meshes: allowed distance from the input surface, fraction of the local edge length (default 0.15; both ways, densely measured).");
-    field(cls, "surface_tolerance_diagonal", &Options::surface_tolerance_diagonal,
-          "... and fraction of the bounding-box diagonal (default 1.5e-3).");
-    field(cls, "boundary_tolerance", &Options::boundary_tolerance,
-          "Tet meshes with sliding boundaries: the same bound for the boundary surface (default 0.6).");
-    field(cls, "boundary_tolerance_diagonal", &Options::boundary_tolerance_diagonal,
-          "... and fraction of the bounding-box diagonal (default 3e-3).");
-    field(cls, "boundary_offset", &Options::boundary_offset,
-          "Tet boundaries: also search along the surface normal within the boundary tolerance; "
-          "False keeps flat faces exactly flat (default True).");
-    field(cls, "feature_angle", &Options::feature_angle,
-          "Degrees: dihedral (planar: turning) angle above which an edge is a feature (default 40).");
-    field(cls, "min_feature_edges", &Options::min_feature_edges,
-          "Shorter, not sharp groups of detected feature edges are treated as noise (default 40).");
-    field(cls, "threads", &Options::threads,
-          "Worker threads; 0 = all hardware threads (default 0). Results do not depend on it.");
-    field(cls, "fast_path", &Options::fast_path, "Algebraic mean-ratio kernels where they apply (default True).");
-    field(cls, "active_set", &Options::active_set,
-          "Re-optimise only vertices whose one-ring moved; exact (default True).");
+    for (const OptionSpec& spec : kOptions) {
+        if (!spec.python) continue;
+        const std::string name(spec.name);
+        static std::deque<std::string> docs;  // docstrings outlive the bindings (a deque keeps them in place)
+        const char* text = docs.emplace_back(doc(spec)).c_str();
+        if (spec.name == "metric")
+            cls.def_property(
+                "metric", [](const Options& o) { return metric_name(o.metric); },
+                [](Options& o, const std::string& value) { o.metric = parse_metric(value); }, text);
+        else if (spec.name == "boundary")
+            cls.def_property(
+                "boundary", [](const Options& o) { return boundary_name(o.boundary); },
+                [](Options& o, const std::string& value) { o.boundary = parse_boundary(value); }, text);
+        else if (const OptionMember* member = option_member(spec))
+            std::visit([&](auto m) { cls.def_readwrite(name.c_str(), m, text); }, *member);
+        else
+            throw std::logic_error("option " + name + " has no Python binding");
+        option_names().push_back(name);
+    }
     cls.def_property("progress", &get_progress, &set_progress,
                      "None, or callable(sweep, min_quality, mean_quality) called after every sweep; "
                      "an exception it raises stops optimize and leaves the mesh unchanged.");
@@ -140,6 +123,13 @@ void bind_fields(py::class_<Options>& cls) {
 }
 
 }  // namespace
+
+std::string options_doc() {
+    std::string s = "Keyword arguments (the fields of dmo.OptimizeOptions; dmo.OPTIONS describes them):";
+    for (const OptionSpec& spec : kOptions)
+        if (spec.python) s += "\n\n" + std::string(spec.name) + ": " + doc(spec);
+    return s + "\n\nprogress: None, or callable(sweep, min_quality, mean_quality) called after every sweep.";
+}
 
 OptimizeOptions with_options(const OptimizeOptions& base, const py::dict& values) {
     if (values.empty()) return base;
@@ -169,6 +159,32 @@ by optimize at the latest.)doc");
         .def("__copy__", [](const Options& o) { return Options(o); })
         .def("__repr__", &repr);
     bind_fields(cls);
+    // The table, for callers and tests: name, report key, command-line flag, type, default, range, help.
+    // `python`: a keyword of dmo.optimize (the given surface is not).
+    py::list table;
+    for (const OptionSpec& spec : kOptions) {
+        py::dict d;
+        d["name"] = std::string(spec.name);
+        d["key"] = std::string(spec.key);
+        d["flag"] = spec.flag.empty() ? py::object(py::none()) : py::object(py::str(std::string(spec.flag)));
+        d["python"] = spec.python;
+        switch (spec.type) {
+            case OptionType::Integer:
+                d["type"] = "int", d["default"] = static_cast<int>(spec.value), d["min"] = static_cast<int>(spec.lo),
+                d["max"] = static_cast<int>(spec.hi);
+                break;
+            case OptionType::Real: d["type"] = "float", d["default"] = spec.value, d["min"] = spec.lo, d["max"] = spec.hi; break;
+            case OptionType::Flag: d["type"] = "bool", d["default"] = spec.value != 0; break;
+            case OptionType::Text: d["type"] = "str", d["default"] = std::string(spec.text); break;
+        }
+        d["help"] = std::string(spec.help);
+        // What `dmo optimize --help` says of its flag.
+        d["cli_help"] = spec.flag.empty() ? py::object(py::none())
+                        : spec.type == OptionType::Flag ? py::object(py::str(std::string(spec.flag_help)))
+                                                         : py::object(py::str(option_help(spec)));
+        table.append(d);
+    }
+    m.attr("OPTIONS") = py::tuple(table);
 }
 
 }  // namespace dmo::python

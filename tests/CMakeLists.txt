@@ -12,8 +12,13 @@ gtest_discover_tests(dmo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # CLI end-to-end tests (exit codes, atomic output, reports).
 if(DMO_BUILD_APPS)
+  # With the Python module, the CLI is also checked against the option table (dmo.OPTIONS).
+  set(DMO_CLI_TEST_PYTHON "")
+  if(TARGET dmo_python)
+    set(DMO_CLI_TEST_PYTHON $<TARGET_FILE_DIR:dmo_python>)
+  endif()
   add_test(NAME cli_end_to_end
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:dmo_cli> ${PROJECT_SOURCE_DIR})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:dmo_cli> ${PROJECT_SOURCE_DIR} ${DMO_CLI_TEST_PYTHON})
   set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 300)
   find_program(DMO_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(DMO_PYTHON3)

@@ -22,6 +22,7 @@
 #include "dmo/error.hpp"
 #include "dmo/geometry.hpp"
 #include "dmo/io.hpp"
+#include "dmo/option_fields.hpp"
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
 #include "dmo/surface.hpp"
@@ -97,14 +98,49 @@ std::function<void(int, double, double)> progress_line(bool enabled) {
 
 struct OptimizeArgs {
     IoArgs io;
-    std::string boundary = "slide", metric = "mean_ratio", report, surface;
-    double surface_tolerance = 0.15, surface_tolerance_diagonal = 1.5e-3, boundary_tolerance = 0.6,
-           boundary_tolerance_diagonal = 3e-3;
-    bool no_boundary_offset = false;
-    int min_feature_edges = 40, iterations = 100, grid = 8, depth = 3, threads = 0, histogram = 10, stall_sweeps = 3, max_recenters = 4;
-    double tolerance = 1e-4, feature_angle = 40.0, min_improvement = 0.0, focus = 0.1;
+    dmo::OptimizeOptions options;  ///< the numbers and flags, set by their options in the option table
+    std::string boundary{dmo::option_spec("boundary").text}, metric{dmo::option_spec("metric").text},
+        surface{dmo::option_spec("surface").text}, report;
+    int histogram = 10;
     bool quiet = false;
 };
+
+std::string* text_option(OptimizeArgs& a, const dmo::OptionSpec& spec) {
+    if (spec.name == "boundary") return &a.boundary;
+    if (spec.name == "metric") return &a.metric;
+    if (spec.name == "surface") return &a.surface;
+    return nullptr;
+}
+
+// Every entry of the option table that has a flag, in the table's order.
+void add_table_options(CLI::App* cmd, OptimizeArgs& a) {
+    for (const dmo::OptionSpec& spec : dmo::kOptions) {
+        if (spec.flag.empty()) continue;
+        const std::string flag(spec.flag);
+        if (spec.type == dmo::OptionType::Text) {
+            cmd->add_option(flag, *text_option(a, spec), dmo::option_help(spec));
+            continue;
+        }
+        std::visit(
+            [&](auto member) {
+                auto& value = a.options.*member;
+                if constexpr (std::is_same_v<std::remove_reference_t<decltype(value)>, bool>)
+                    cmd->add_flag_callback(flag, [&value, on = spec.value == 0] { value = on; }, std::string(spec.flag_help));
+                else
+                    cmd->add_option(flag, value, dmo::option_help(spec));
+            },
+            *dmo::option_member(spec));
+    }
+}
+
+// The numbers' ranges, named by their flags.
+void check_ranges(const dmo::OptimizeOptions& o) {
+    for (const dmo::OptionSpec& spec : dmo::kOptions) {
+        if (spec.flag.empty() || (spec.type != dmo::OptionType::Integer && spec.type != dmo::OptionType::Real)) continue;
+        if (const auto error = dmo::option_range_error(spec, dmo::option_value(o, spec)))
+            throw dmo::OptionError(std::string(spec.flag) + " " + *error);
+    }
+}
 
 char** g_argv = nullptr;  ///< main's arguments (the large-page restart repeats them)
 
@@ -130,29 +166,13 @@ dmo::Mesh read_input(const IoArgs& io, int threads) {
 int run_optimize(const OptimizeArgs& a) {
     refuse_overwrite(a.io);
     const dmo::WriteOptions wopt = write_options(a.io);
-    if (a.threads < 0) throw dmo::OptionError("--threads must not be negative");
+    check_ranges(a.options);
     check_histogram(a.histogram);
     dmo::cli::use_large_pages(g_argv);
-    dmo::Mesh mesh = read_input(a.io, a.threads);
+    dmo::Mesh mesh = read_input(a.io, a.options.threads);
     const auto t0 = std::chrono::steady_clock::now();
-    dmo::OptimizeOptions o;
+    dmo::OptimizeOptions o = a.options;
     o.metric = dmo::parse_metric(a.metric);
-    o.max_iterations = a.iterations;
-    o.grid = a.grid;
-    o.depth = a.depth;
-    o.tolerance = a.tolerance;
-    o.stall_sweeps = a.stall_sweeps;
-    o.min_improvement = a.min_improvement;
-    o.focus = a.focus;
-    o.max_recenters = a.max_recenters;
-    o.feature_angle = a.feature_angle;
-    o.min_feature_edges = a.min_feature_edges;
-    o.surface_tolerance = a.surface_tolerance;
-    o.surface_tolerance_diagonal = a.surface_tolerance_diagonal;
-    o.boundary_tolerance = a.boundary_tolerance;
-    o.boundary_offset = !a.no_boundary_offset;
-    o.boundary_tolerance_diagonal = a.boundary_tolerance_diagonal;
-    o.threads = a.threads;
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);
     if (a.boundary == "fixed" || a.boundary == "slide")
         o.boundary = a.boundary == "fixed" ? dmo::BoundaryMode::Fixed : dmo::BoundaryMode::Slide;
@@ -342,46 +362,7 @@ int main(int argc, char** argv) {
     CLI::App* optimize = app.add_subcommand("optimize", "Improve element quality by moving vertices");
     optimize->add_option("input", opt.io.input, "Input mesh")->required();
     optimize->add_option("-o,--output", opt.io.output, "Output mesh (never the input)")->required();
-    optimize->add_option("--boundary", opt.boundary,
-                         "Boundary vertices: 'slide' (default) along the boundary curve, the estimated boundary "
-                         "surface and its feature curves, corners fixed; or 'fixed'");
-    optimize->add_option("--metric", opt.metric,
-                         "Quality metric: mean_ratio (default), min_angle, radius_ratio, condition, scaled_jacobian");
-    optimize->add_option("--iterations", opt.iterations, "Maximum number of sweeps (default 100)");
-    optimize->add_option("--grid", opt.grid, "Candidates per axis n (default 8)");
-    optimize->add_option("--depth", opt.depth, "Grid shrinks per vertex update, n_greedy of Algorithm 1 (default 3: four grid levels)");
-    optimize->add_option("--tolerance", opt.tolerance,
-                         "Stop when no vertex moves more than this times its local edge length (default 1e-4)");
-    optimize->add_option("--stall-sweeps", opt.stall_sweeps,
-                         "Stop after this many sweeps without a gain in minimum (over elements that can change) or mean quality (default 3)");
-    optimize->add_option("--min-improvement", opt.min_improvement,
-                         "A vertex moves only if its quality rises by more than this (default 0: any improvement)");
-    optimize->add_option("--focus", opt.focus,
-                         "After the first sweep, optimise only vertices whose quality is below the current minimum "
-                         "plus this (default 0.1; 0 = every vertex in every sweep)");
-    optimize->add_option("--max-recenters", opt.max_recenters,
-                         "Border re-centrings allowed per vertex update (default 4)");
-    optimize->add_option("--feature-angle", opt.feature_angle,
-                         "Angle in degrees between adjacent boundary segment or face normals above which an edge "
-                         "is a feature and a boundary vertex a corner (default 40)");
-    optimize->add_option("--surface", opt.surface,
-                         "Exact surface of a surface mesh: plane:px,py,pz,nx,ny,nz | sphere:cx,cy,cz,r | "
-                         "cylinder:px,py,pz,ax,ay,az,r");
-    optimize->add_option("--surface-tolerance", opt.surface_tolerance,
-                         "Surface meshes: sliding vertices, their new faces and the input vertices stay within this "
-                         "fraction of the local edge length of the input surface, both ways, densely measured (default 0.15)");
-    optimize->add_option("--surface-tolerance-diagonal", opt.surface_tolerance_diagonal,
-                         "... and at most this fraction of the bounding-box diagonal (default 1.5e-3)");
-    optimize->add_flag("--no-boundary-offset", opt.no_boundary_offset,
-                       "Tet boundaries: keep boundary vertices on the estimated surface (by default they may also "
-                       "move along its normal within the boundary tolerance)");
-    optimize->add_option("--boundary-tolerance", opt.boundary_tolerance,
-                         "The same for the boundary surface of tet meshes with --boundary slide (default 0.6)");
-    optimize->add_option("--boundary-tolerance-diagonal", opt.boundary_tolerance_diagonal,
-                         "... and its bound as a fraction of the bounding-box diagonal (default 3e-3)");
-    optimize->add_option("--min-feature-edges", opt.min_feature_edges,
-                         "Detected shallow feature groups with fewer edges are noise, not features (default 40)");
-    optimize->add_option("--threads", opt.threads, "Worker threads (default 0 = all cores)");
+    add_table_options(optimize, opt);
     optimize->add_option("--format", opt.io.format, "Input format (default: from the extension and content)");
     add_output_options(optimize, opt.io);
     optimize->add_option("--report", opt.report, "Write a JSON report to this file");

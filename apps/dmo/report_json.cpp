@@ -1,5 +1,7 @@
 #include "report_json.hpp"
 
+#include "dmo/option_fields.hpp"
+
 namespace dmo::cli {
 
 nlohmann::json to_json(const QualityStats& s) {
@@ -16,29 +18,19 @@ nlohmann::json to_json(const QualityStats& s) {
     return j;
 }
 
+// One key per entry of the option table.
 nlohmann::json to_json(const OptimizeOptions& o) {
-    return {{"metric", o.user_metric ? "user" : metric_name(o.metric)},
-            {"grid", o.grid},
-            {"depth", o.depth},
-            {"initial_scale", o.initial_scale},
-            {"max_recenters", o.max_recenters},
-            {"iterations", o.max_iterations},
-            {"tolerance", o.tolerance},
-            {"stall_sweeps", o.stall_sweeps},
-            {"min_improvement", o.min_improvement},
-            {"focus", o.focus},
-            {"boundary", o.boundary == BoundaryMode::Slide ? "slide" : "fixed"},
-            {"feature_angle", o.feature_angle},
-            {"surface_tolerance", o.surface_tolerance},
-            {"surface_tolerance_diagonal", o.surface_tolerance_diagonal},
-            {"boundary_tolerance", o.boundary_tolerance},
-            {"boundary_tolerance_diagonal", o.boundary_tolerance_diagonal},
-            {"boundary_offset", o.boundary_offset},
-            {"min_feature_edges", o.min_feature_edges},
-            {"surface", o.surface ? o.surface->description : "estimated"},
-            {"threads", o.threads},
-            {"active_set", o.active_set},
-            {"fast_path", o.fast_path}};
+    nlohmann::json j = nlohmann::json::object();
+    for (const OptionSpec& spec : kOptions) {
+        const std::string key(spec.key);
+        switch (spec.type) {
+            case OptionType::Integer: j[key] = static_cast<int>(option_value(o, spec)); break;
+            case OptionType::Real: j[key] = option_value(o, spec); break;
+            case OptionType::Flag: j[key] = option_value(o, spec) != 0; break;
+            case OptionType::Text: j[key] = option_text(o, spec); break;
+        }
+    }
+    return j;
 }
 
 namespace {

@@ -14,6 +14,7 @@
 
 #include "dmo/metrics.hpp"
 #include "dmo/mesh.hpp"
+#include "dmo/options.hpp"
 #include "dmo/surface.hpp"
 
 #include <memory>
@@ -26,30 +27,31 @@ enum class BoundaryMode {
             ///< boundary surface and its feature curves); corners stay
 };
 
+// Defaults from the option table (dmo/options.hpp): each is spelled once, there.
 struct OptimizeOptions {
     Metric metric = Metric::MeanRatio;  ///< quality metric to maximise the minimum of
     UserMetric user_metric;             ///< when set, used instead of `metric` (general path)
-    int grid = 8;                       ///< candidates per axis n (>= 3)
-    int depth = 3;                      ///< grid shrinks per vertex update (n_greedy of Algorithm 1: depth + 1 grid levels)
-    double initial_scale = 0.5;         ///< initial grid half-extent as a fraction of the one-ring extent
-    int max_recenters = 4;              ///< bound on border re-centrings per vertex update
-    int max_iterations = 100;           ///< cap on sweeps over the mesh
+    int grid = option_default<int>("grid");  ///< candidates per axis n (>= 3)
+    int depth = option_default<int>("depth");  ///< grid shrinks per vertex update (n_greedy of Algorithm 1: depth + 1 grid levels)
+    double initial_scale = option_default<double>("initial_scale");  ///< initial grid half-extent as a fraction of the one-ring extent
+    int max_recenters = option_default<int>("max_recenters");  ///< bound on border re-centrings per vertex update
+    int max_iterations = option_default<int>("max_iterations");  ///< cap on sweeps over the mesh
     /// Convergence: stop when no vertex moved more than `tolerance` times its
     /// local edge length, or when, over `stall_sweeps` sweeps, the minimum
     /// quality of the elements a move can change (those with a movable vertex)
     /// did not rise and the mean rose by less than `tolerance`.
-    double tolerance = 1e-4;
-    int stall_sweeps = 3;
+    double tolerance = option_default<double>("tolerance");
+    int stall_sweeps = option_default<int>("stall_sweeps");
     /// A vertex moves only if its quality (the minimum over its elements, in
     /// metric units) rises by more than this; 0 = any strict improvement (the
     /// paper's rule). A positive value skips negligible moves.
-    double min_improvement = 0.0;
+    double min_improvement = option_default<double>("min_improvement");
     /// After the first sweep (every movable vertex), only vertices whose quality
     /// (the minimum over their elements) is below the current minimum + `focus`
     /// are optimised: the work goes where the worst elements are, and good
     /// regions are not traded down for negligible gains. <= 0: every vertex in
     /// every sweep (the paper's sweeps).
-    double focus = 0.1;
+    double focus = option_default<double>("focus");
     BoundaryMode boundary = BoundaryMode::Slide;
     /// Surface meshes: the exact surface the vertices must stay on. Without it the
     /// surface is estimated from the input mesh.
@@ -58,32 +60,32 @@ struct OptimizeOptions {
     /// this fraction of the input's local edge length of each other, both ways
     /// (the two-sided Hausdorff distance of the whole surfaces; the surface
     /// guard checks its sample points against a third of it) ...
-    double surface_tolerance = 0.15;
+    double surface_tolerance = option_default<double>("surface_tolerance");
     /// ... and within this fraction of the bounding-box diagonal.
-    double surface_tolerance_diagonal = 1.5e-3;
+    double surface_tolerance_diagonal = option_default<double>("surface_tolerance_diagonal");
     /// The same bounds for the boundary surface of tet meshes with sliding
     /// boundaries: looser, because flat boundary tets improve only if their
     /// vertices may leave the input triangles a little (Stellar's boundary
     /// smoothing leaves them by more).
-    double boundary_tolerance = 0.6;
-    double boundary_tolerance_diagonal = 3e-3;
+    double boundary_tolerance = option_default<double>("boundary_tolerance");
+    double boundary_tolerance_diagonal = option_default<double>("boundary_tolerance_diagonal");
     /// Tet boundaries: after its search on the estimated surface, a boundary
     /// vertex is also searched along the surface normal, within the boundary
     /// tolerance (the surface guard still bounds the distance both ways), when
     /// its quality is then still below the focus band (the current minimum +
     /// `focus`; every vertex when focus <= 0): the offset is for the worst tets.
     /// false: boundary vertices stay on the estimated surface (flat faces stay flat).
-    bool boundary_offset = true;
+    bool boundary_offset = option_default<bool>("boundary_offset");
     /// Degrees: an edge whose two face normals (planar: boundary segments) differ
     /// by more is a feature edge; a feature line turning by more makes a corner.
-    double feature_angle = 40.0;
+    double feature_angle = option_default<double>("feature_angle");
     /// Connected groups of detected feature edges with fewer edges than this, and
     /// whose mean dihedral angle is below 2 x feature_angle, are treated as
     /// tessellation noise, not features (user-tagged edges always count).
-    int min_feature_edges = 40;
-    int threads = 0;                    ///< worker threads; 0 = all hardware threads
-    bool fast_path = true;              ///< algebraic mean-ratio kernels (tets, planar and surface triangles); false = general path
-    bool active_set = true;             ///< re-optimise only vertices whose one-ring moved (exact)
+    int min_feature_edges = option_default<int>("min_feature_edges");
+    int threads = option_default<int>("threads");  ///< worker threads; 0 = all hardware threads
+    bool fast_path = option_default<bool>("fast_path");  ///< algebraic mean-ratio kernels (tets, planar and surface triangles); false = general path
+    bool active_set = option_default<bool>("active_set");  ///< re-optimise only vertices whose one-ring moved (exact)
     /// Called after every sweep with (sweep, min quality, mean quality); may be empty.
     std::function<void(int, double, double)> progress;
     /// Called once, before the first sweep, with the quality of every element of

@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "dmo/error.hpp"
+#include "dmo/option_fields.hpp"
 #include "dmo/quality.hpp"
 #include "mesh/mesh_utils.hpp"
 #include "mesh/spatial_order.hpp"
@@ -34,39 +35,6 @@
 
 namespace dmo {
 namespace {
-
-std::string fmt_number(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
-// A finite value within [lo, hi], or an OptionError naming the option.
-void check_range(const char* name, double value, double lo, double hi) {
-    if (!(value >= lo && value <= hi))  // NaN fails
-        throw OptionError(std::string(name) + " must be within [" + fmt_number(lo) + ", " + fmt_number(hi) + "] (got " +
-                          fmt_number(value) + ")");
-}
-
-void check_options(const OptimizeOptions& o) {
-    check_range("iterations", o.max_iterations, 0, 1e6);
-    check_range("depth", o.depth, 0, 30);  // the grid is below rounding long before
-    check_range("initial scale", o.initial_scale, 1e-6, 10);
-    check_range("tolerance", o.tolerance, 0, 1e3);
-    check_range("stall sweeps", o.stall_sweeps, 1, 1e6);
-    check_range("min improvement", o.min_improvement, 0, 1e3);
-    check_range("focus", o.focus, 0, 1e3);
-    check_range("min feature edges", o.min_feature_edges, 0, 1e9);
-    check_range("threads", o.threads, 0, 4096);
-    check_range("max recenters", o.max_recenters, 0, 1000);
-    check_range("surface tolerance", o.surface_tolerance, 1e-12, 1e3);
-    check_range("surface tolerance (diagonal)", o.surface_tolerance_diagonal, 1e-15, 1e3);
-    check_range("boundary tolerance", o.boundary_tolerance, 1e-12, 1e3);
-    check_range("boundary tolerance (diagonal)", o.boundary_tolerance_diagonal, 1e-15, 1e3);
-    if (o.grid < 3) throw OptionError("grid must be at least 3 candidates per axis (got " + std::to_string(o.grid) + ")");
-    if (o.grid > 64) throw OptionError("grid must be at most 64 candidates per axis (got " + std::to_string(o.grid) + ")");
-    if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) throw OptionError("feature angle must be within [0, 180] degrees");
-}
 
 // Orthonormal in-plane axes with e1 x e2 = n; exact for axis-aligned planes.
 std::array<Vec3, 2> plane_axes(const Vec3& n) {
@@ -847,7 +815,7 @@ OptimizeReport optimize_in_order(Mesh& mesh, const OptimizeOptions& options, std
 
 OptimizeReport optimize(Mesh& mesh, const OptimizeOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
-    check_options(options);
+    check_option_ranges(options);
     validate(mesh, "mesh");
     check_magnitudes(mesh);
     // Work in a cache-friendly vertex order; the caller's numbering is kept.

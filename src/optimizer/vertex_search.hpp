@@ -20,15 +20,16 @@
 #include <vector>
 
 #include "dmo/mesh.hpp"
+#include "dmo/options.hpp"
 #include "optimizer/screening_batch.hpp"
 
 namespace dmo {
 
 struct SearchParams {
-    int n = 8;               ///< candidates per axis
-    int depth = 3;           ///< grid shrinks n_greedy: depth + 1 levels (Algorithm 1's inclusive loop 0..n_greedy)
-    double scale = 0.5;      ///< initial half-extent / one-ring extent
-    int max_recenters = 4;   ///< border re-centrings allowed per update
+    int n = option_default<int>("grid");                          ///< candidates per axis
+    int depth = option_default<int>("depth");                     ///< grid shrinks n_greedy: depth + 1 levels (Algorithm 1's inclusive loop 0..n_greedy)
+    double scale = option_default<double>("initial_scale");       ///< initial half-extent / one-ring extent
+    int max_recenters = option_default<int>("max_recenters");     ///< border re-centrings allowed per update
 };
 
 /// Per-thread buffers reused across vertices (no allocation in the inner loop).

@@ -5,6 +5,7 @@
 set -u
 DMO="$1"
 ROOT="$2"
+PYMOD="${3:-}"  # the Python module's folder (dmo.OPTIONS, the option table), when built
 DATA="$ROOT/data"
 T="$(mktemp -d)"
 trap 'rm -rf "$T"' EXIT
@@ -117,15 +118,52 @@ check convert 0 "$DMO" convert "$DATA/cube_tet.msh" "$T/c.mesh"
 
 # Every invalid value: exit 2 and a message naming the option.
 H="$DATA/hemisphere.off"
-for bad in "--focus -1:focus" "--stall-sweeps -1:stall sweeps" "--min-feature-edges -1:min feature edges" \
+for bad in "--focus -1:--focus" "--stall-sweeps -1:--stall-sweeps" "--min-feature-edges -1:--min-feature-edges" \
            "--histogram -1:--histogram" "--histogram 1000000000:--histogram" "--boundary=:--boundary" \
-           "--depth 1000:depth" "--tolerance nan:tolerance" \
-           "--iterations -1:iterations" "--threads -2:threads" "--surface-tolerance 0:surface tolerance"; do
+           "--depth 1000:--depth" "--tolerance nan:--tolerance" \
+           "--iterations -1:--iterations" "--threads -2:--threads" "--surface-tolerance 0:--surface-tolerance"; do
     args="${bad%:*}"; word="${bad##*:}"
     # shellcheck disable=SC2086
     check "invalid $args" 2 "$DMO" optimize "$H" -o "$T/v.off" $args
     grep -qF -- "$word" "$T/err.txt" || { echo "FAIL invalid $args: message does not name '$word'"; fails=$((fails + 1)); }
 done
+
+# The option table (dmo.OPTIONS) against the command line: every flag in --help
+# with its help text and default, every entry in the report's options with its
+# default, every number just outside its range refused naming its flag.
+if [ -n "$PYMOD" ] && PYTHONPATH="$PYMOD" /usr/bin/python3 -c "import dmo" 2>/dev/null; then
+    PYTHONPATH="$PYMOD" /usr/bin/python3 - "$DMO" "$H" "$T" <<'PY' && echo "ok   option-table" || fails=$((fails + 1))
+import dmo, json, subprocess, sys
+exe, mesh, tmp = sys.argv[1:4]
+run = lambda *args: subprocess.run([exe, "optimize", mesh, "-o", f"{tmp}/table.off", *args], capture_output=True, text=True)
+lines = subprocess.run([exe, "optimize", "--help"], capture_output=True, text=True, check=True).stdout.splitlines()
+flagged = [e for e in dmo.OPTIONS if e["flag"]]
+assert len(flagged) >= 19, len(flagged)
+# A flag's line, with its description (the next line when the flag is long).
+described = {l.split()[0]: (l if len(l.split()) > 2 else l + " " + n.strip()).rstrip() for l, n in zip(lines, lines[1:] + [""]) if l.startswith("  -")}
+for e in flagged:
+    assert described.get(e["flag"], "").endswith(" " + e["cli_help"]), (e["flag"], e["cli_help"], described.get(e["flag"]))
+assert run("-q", "--report", f"{tmp}/table.json").returncode == 0
+options = json.load(open(f"{tmp}/table.json"))["options"]
+assert set(options) == {e["key"] for e in dmo.OPTIONS}, set(options) ^ {e["key"] for e in dmo.OPTIONS}
+for e in dmo.OPTIONS:
+    assert options[e["key"]] == (e["default"] if e["name"] != "surface" else "estimated"), (e["key"], options[e["key"]])
+for e in flagged:
+    if e["type"] == "bool":
+        assert run("-q", "--iterations", "1", e["flag"], "--report", f"{tmp}/flag.json").returncode == 0
+        assert json.load(open(f"{tmp}/flag.json"))["options"][e["key"]] == (not e["default"]), e["flag"]
+    if e["type"] not in ("int", "float"):
+        continue
+    step = 1 if e["type"] == "int" else max(1e-3 * (e["max"] - e["min"]), 1e-9)
+    for bad in (e["min"] - step, e["max"] + step):
+        value = str(int(bad)) if e["type"] == "int" else repr(bad)
+        r = run(f"{e['flag']}={value}")
+        assert r.returncode == 2 and r.stderr.startswith(f"dmo: error: {e['flag']} must be within ["), (e["flag"], value, r)
+PY
+else
+    echo "skip option-table: Python module not built"
+fi
+
 check invalid-surface-nan 2 "$DMO" optimize "$H" -o "$T/v.off" --surface sphere:nan,0,0,1
 grep -qF "not a finite number" "$T/err.txt" || { echo "FAIL invalid-surface-nan: message"; fails=$((fails + 1)); }
 check invalid-quality-histogram 2 "$DMO" quality "$H" --histogram -1

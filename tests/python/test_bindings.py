@@ -204,6 +204,32 @@ class OptionsTest(unittest.TestCase):
             dmo.optimize(mesh, dmo.OptimizeOptions(grid=100))
         self.assertTrue(np.array_equal(mesh.points, before))
 
+    def test_every_table_entry_is_a_keyword(self):
+        defaults = dmo.OptimizeOptions().to_dict()
+        python = [e for e in dmo.OPTIONS if e["python"]]
+        self.assertEqual(set(defaults), {e["name"] for e in python})
+        for entry in python:
+            self.assertEqual(defaults[entry["name"]], entry["default"], entry["name"])
+            self.assertIs(type(defaults[entry["name"]]), {"int": int, "float": float, "bool": bool, "str": str}[entry["type"]])
+            doc = getattr(dmo.OptimizeOptions, entry["name"]).__doc__
+            self.assertIn(entry["help"], doc)
+            self.assertIn(entry["name"] + ": ", dmo.optimize.__doc__)
+
+    def test_every_out_of_range_value_is_refused(self):
+        points, tris, _ = planar_grid(n=4)
+        mesh = dmo.Mesh(points, tris)
+        before = mesh.points
+        for entry in dmo.OPTIONS:
+            if entry["type"] not in ("int", "float") or not entry["python"]:
+                continue
+            step = 1 if entry["type"] == "int" else max(1e-3 * (entry["max"] - entry["min"]), 1e-9)
+            for bad in (entry["min"] - step, entry["max"] + step):
+                value = int(bad) if entry["type"] == "int" else bad
+                with self.assertRaises(dmo.OptionError, msg=f"{entry['name']}={value}") as caught:
+                    dmo.optimize(mesh, **{"max_iterations": 1, entry["name"]: value})
+                self.assertTrue(str(caught.exception).startswith(entry["name"] + " must be within"), caught.exception)
+        self.assertTrue(np.array_equal(mesh.points, before))
+
 
 class OptimizeTest(unittest.TestCase):
     def check_improves(self, mesh, **options):
