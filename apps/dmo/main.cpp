@@ -28,6 +28,7 @@
 #include "dmo/surface.hpp"
 #include "allocator.hpp"
 #include "report_json.hpp"
+#include "suggest.hpp"
 
 namespace {
 
@@ -142,6 +143,29 @@ void check_ranges(const dmo::OptimizeOptions& o) {
     }
 }
 
+// Before the optimisation: the report can be written where it is asked for.
+void check_report_path(const OptimizeArgs& a) {
+    if (a.report.empty()) return;
+    if (a.report == "-") {
+        if (a.io.output == "-")
+            throw dmo::OptionError("--report - and -o - would both write to standard output: send one of them to a file");
+        return;
+    }
+    if (same_file(a.report, a.io.input))
+        throw dmo::OptionError("--report '" + a.report + "' is the input file; dmo never overwrites its input");
+    if (a.io.output != "-" && same_file(a.report, a.io.output))
+        throw dmo::OptionError("--report '" + a.report + "' is also the output mesh (-o)");
+    std::error_code ec;
+    if (std::filesystem::is_directory(a.report, ec))
+        throw dmo::OptionError("--report '" + a.report + "' is a directory");
+    const std::filesystem::path parent = std::filesystem::path(a.report).parent_path();
+    const std::string dir = parent.empty() ? "." : parent.string();
+    if (!std::filesystem::is_directory(dir, ec))
+        throw dmo::OptionError("--report '" + a.report + "': directory '" + dir + "' does not exist");
+    if (access(dir.c_str(), W_OK | X_OK) != 0)
+        throw dmo::OptionError("--report '" + a.report + "': directory '" + dir + "' is not writable");
+}
+
 char** g_argv = nullptr;  ///< main's arguments (the large-page restart repeats them)
 
 // Reads the input while OpenMP starts the optimizer's worker threads: their
@@ -168,6 +192,8 @@ int run_optimize(const OptimizeArgs& a) {
     const dmo::WriteOptions wopt = write_options(a.io);
     check_ranges(a.options);
     check_histogram(a.histogram);
+    check_report_path(a);
+    dmo::output_format(a.io.output, dmo::parse_format(a.io.output_format));  // before the work, not after it
     dmo::cli::use_large_pages(g_argv);
     dmo::Mesh mesh = read_input(a.io, a.options.threads);
     const auto t0 = std::chrono::steady_clock::now();
@@ -219,7 +245,8 @@ int run_optimize(const OptimizeArgs& a) {
                  report_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_end).count();
 
     if (!a.quiet) {
-        std::FILE* info = a.io.output == "-" ? stderr : stdout;  // the mesh itself may go to standard output
+        // The mesh or the report may go to standard output.
+        std::FILE* info = a.io.output == "-" || a.report == "-" ? stderr : stdout;
         for (const std::string& warning : r.warnings) fmt::print(stderr, "warning: {}\n", warning);
         const dmo::VertexCounts& vc = r.vertices;
         fmt::print(info, "{}: {} vertices ({} interior, {} on the boundary curve, {} on the surface, {} on feature curves, "
@@ -294,7 +321,12 @@ int run_optimize(const OptimizeArgs& a) {
                        {"write_seconds", write_seconds},
                        {"report_seconds", report_seconds}};
         const std::string text = j.dump(2) + "\n";
-        dmo::write_text_atomically(a.report, text);
+        if (a.report == "-") {
+            if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+                throw dmo::OutputError("the report could not be written to standard output");
+        } else {
+            dmo::write_text_atomically(a.report, text);
+        }
     }
     return ids.empty() ? 0 : kExitInverted;
 }
@@ -365,7 +397,7 @@ int main(int argc, char** argv) {
     add_table_options(optimize, opt);
     optimize->add_option("--format", opt.io.format, "Input format (default: from the extension and content)");
     add_output_options(optimize, opt.io);
-    optimize->add_option("--report", opt.report, "Write a JSON report to this file");
+    optimize->add_option("--report", opt.report, "Write a JSON report to this file (- = standard output)");
     optimize->add_option("--histogram", opt.histogram, "Histogram bins in the report (default 10)");
     optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing but errors");
 
@@ -388,8 +420,10 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : kExitUsage;
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+        fmt::print(stderr, "dmo: error: {}\nRun with --help for more information.\n",
+                   dmo::cli::parse_error_message(app, e, argc, argv));
+        return kExitUsage;
     }
     try {
         if (*optimize) return run_optimize(opt);
@@ -408,7 +442,7 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "dmo: error: out of memory\n");
         return kExitInternal;
     } catch (const std::exception& e) {
-        fmt::print(stderr, "dmo: internal error: {}\n", e.what());
+        fmt::print(stderr, "dmo: error: internal error: {}\n", e.what());
         return kExitInternal;
     }
     return kExitUsage;

@@ -35,6 +35,10 @@ void write_mesh(const std::string& path, const Mesh& mesh, Format format = Forma
 /// Writes `text` to `path` atomically (temporary file, then rename). Throws OutputError.
 void write_text_atomically(const std::string& path, const std::string& text);
 
+/// The format that write_mesh would write to `path`; an OptionError (listing the
+/// supported extensions) when it has none, as write_mesh would throw.
+Format output_format(const std::string& path, Format format = Format::Auto);
+
 /// The format that read_mesh would pick for `path` (looking at the content for `.msh`).
 Format detect_format(const std::string& path);
 

@@ -70,7 +70,10 @@ bool looks_like_jigsaw(const std::string& data) {
     return jig != std::string::npos && (gmsh == std::string::npos || jig < gmsh);
 }
 
-Format format_from_extension(const std::string& path) {
+constexpr const char* kExtensions = ".off, .obj, .ply, .stl, .mesh, .msh (Gmsh or JIGSAW), .vtk, .vtu, .node/.ele (TetGen)";
+
+// `format_option` names the option that would set the format instead.
+Format format_from_extension(const std::string& path, const char* format_option) {
     const std::string ext = extension(path);
     if (ext == ".off") return Format::Off;
     if (ext == ".obj") return Format::Obj;
@@ -81,7 +84,8 @@ Format format_from_extension(const std::string& path) {
     if (ext == ".vtk") return Format::Vtk;
     if (ext == ".vtu") return Format::Vtu;
     if (ext == ".node" || ext == ".ele") return Format::TetGen;
-    throw OptionError(path + ": unknown file extension '" + ext + "' (use --format)");
+    throw OptionError(path + (ext.empty() ? ": no file extension" : ": unknown file extension '" + ext + "'") +
+                      " (supported: " + kExtensions + "; or name the format with " + format_option + ")");
 }
 
 std::string tetgen_base(const std::string& path) {
@@ -126,7 +130,7 @@ const char* format_name(Format format) {
 }
 
 Format detect_format(const std::string& path) {
-    const Format by_ext = format_from_extension(path);
+    const Format by_ext = format_from_extension(path, "--format");
     if (by_ext != Format::Gmsh) return by_ext;
     std::ifstream in(path, std::ios::binary);
     std::string head(4096, '\0');
@@ -136,6 +140,8 @@ Format detect_format(const std::string& path) {
 }
 
 Mesh read_mesh(const std::string& path, Format format) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
     if (format == Format::Auto) format = detect_format(path);
     Mesh mesh;
     if (format == Format::TetGen) {
@@ -230,12 +236,17 @@ void write_text_atomically(const std::string& path, const std::string& text) {
     write_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
-void write_mesh(const std::string& path, const Mesh& mesh, Format format, const WriteOptions& options) {
+Format output_format(const std::string& path, Format format) {
     if (format == Format::Auto && path == "-")
         throw OptionError("standard output (-) has no extension: name the format with --output-format");
-    if (format == Format::Auto) format = format_from_extension(path);
+    if (format == Format::Auto) format = format_from_extension(path, "--output-format");
     if (format == Format::TetGen && path == "-")
         throw OptionError("TetGen output is two files (.node, .ele): it cannot go to standard output");
+    return format;
+}
+
+void write_mesh(const std::string& path, const Mesh& mesh, Format format, const WriteOptions& options) {
+    format = output_format(path, format);
     if (format == Format::TetGen) {
         const std::string base = tetgen_base(path);
         // Both parts are produced in memory first so a failure leaves neither.

@@ -21,6 +21,17 @@ check() {  # check NAME EXPECTED_RC CMD...
         echo "ok   $name"
     fi
 }
+# check_error NAME EXPECTED_RC TEXT CMD...: also the message starts with "dmo: error:" and contains TEXT.
+check_error() {
+    local name="$1" want="$2" text="$3"
+    shift 3
+    check "$name" "$want" "$@"
+    if ! head -1 "$T/err.txt" | grep -q '^dmo: error: '; then
+        echo "FAIL $name: message does not start with 'dmo: error:'"; cat "$T/err.txt"; fails=$((fails + 1))
+    elif ! grep -qF -- "$text" "$T/err.txt"; then
+        echo "FAIL $name: message does not say '$text'"; cat "$T/err.txt"; fails=$((fails + 1))
+    fi
+}
 
 check version 0 "$DMO" --version
 check help 0 "$DMO" --help
@@ -132,7 +143,7 @@ done
 # with its help text and default, every entry in the report's options with its
 # default, every number just outside its range refused naming its flag.
 if [ -n "$PYMOD" ] && PYTHONPATH="$PYMOD" /usr/bin/python3 -c "import dmo" 2>/dev/null; then
-    PYTHONPATH="$PYMOD" /usr/bin/python3 - "$DMO" "$H" "$T" <<'PY' && echo "ok   option-table" || fails=$((fails + 1))
+    PYTHONPATH="$PYMOD" /usr/bin/python3 - "$DMO" "$H" "$T" <<'PY' && echo "ok   option-table" || { echo "FAIL option-table"; fails=$((fails + 1)); }
 import dmo, json, subprocess, sys
 exe, mesh, tmp = sys.argv[1:4]
 run = lambda *args: subprocess.run([exe, "optimize", mesh, "-o", f"{tmp}/table.off", *args], capture_output=True, text=True)
@@ -164,6 +175,43 @@ else
     echo "skip option-table: Python module not built"
 fi
 
+# Error messages: "dmo: error:" first, did-you-mean for near misses only.
+check_error typo-option 2 "did you mean --grid for --gird?" "$DMO" optimize "$H" -o "$T/v.off" --gird 3
+check_error typo-option-value 2 "did you mean --tolerance for --tolerence?" "$DMO" optimize "$H" -o "$T/v.off" --tolerence=1
+check_error far-option 2 "--bogus" "$DMO" optimize "$H" -o "$T/v.off" --bogus
+grep -q "did you mean" "$T/err.txt" && { echo "FAIL far-option: a suggestion for --bogus"; fails=$((fails + 1)); }
+check_error typo-quality-option 2 "did you mean --json for --jsn?" "$DMO" quality "$H" --jsn
+check_error typo-subcommand 2 "unknown subcommand 'optimise' (did you mean 'optimize'?)" "$DMO" optimise "$H" -o "$T/v.off"
+check_error far-subcommand 2 "unknown subcommand 'frobnicate' (subcommands: optimize, quality, convert)" "$DMO" frobnicate
+check_error missing-value 2 "--grid" "$DMO" optimize "$H" -o "$T/v.off" --grid
+check_error missing-file-message 3 "does-not-exist.off" "$DMO" optimize "$T/does-not-exist.off" -o "$T/v.off"
+check_error directory-input 3 "$T: is a directory" "$DMO" optimize "$T" -o "$T/v.off"
+check_error directory-input-format 3 "$T: is a directory" "$DMO" convert "$T" "$T/v.off" --format off
+check_error unknown-input-extension 2 "supported: .off, .obj, .ply, .stl, .mesh, .msh" "$DMO" quality "$T/mesh.xyz"
+check_error unknown-output-extension 2 "or name the format with --output-format" "$DMO" convert "$H" "$T/mesh.xyz"
+# ... before the input is read (a missing input would be exit 3).
+check_error unknown-output-extension-early 2 "supported: .off" "$DMO" optimize "$T/does-not-exist.off" -o "$T/mesh.xyz"
+
+# --report -: the JSON on standard output, the summary on standard error.
+check report-stdout 0 "$DMO" optimize "$H" -o "$T/rs.off" --iterations 2 --report -
+python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['options']['iterations'] == 2" "$T/out.txt" \
+    && grep -q "^wrote $T/rs.off" "$T/err.txt" && echo "ok   report-stdout-json" || { echo "FAIL report-stdout-json"; fails=$((fails + 1)); }
+check_error report-and-mesh-stdout 2 "--report - and -o - would both write to standard output" \
+    "$DMO" optimize "$H" -o - --output-format off --report -
+[ -s "$T/out.txt" ] && { echo "FAIL report-and-mesh-stdout: something written"; fails=$((fails + 1)); }
+
+# The report's path is checked before the optimisation: nothing is written.
+rm -f "$T/early.off"
+check_error report-no-dir 2 "directory '$T/no/such' does not exist" "$DMO" optimize "$H" -o "$T/early.off" --report "$T/no/such/r.json"
+check_error report-is-input 2 "is the input file" "$DMO" optimize "$T/in.off" -o "$T/early.off" --report "$T/./in.off"
+check_error report-is-output 2 "is also the output mesh" "$DMO" optimize "$H" -o "$T/early.off" --report "$T/early.off"
+check_error report-is-directory 2 "is a directory" "$DMO" optimize "$H" -o "$T/early.off" --report "$T"
+if [ "$(id -u)" -ne 0 ]; then  # root may write anywhere
+    mkdir "$T/locked" && chmod a-w "$T/locked"
+    check_error report-unwritable 2 "is not writable" "$DMO" optimize "$H" -o "$T/early.off" --report "$T/locked/r.json"
+fi
+[ -e "$T/early.off" ] && { echo "FAIL report checks: output written before the report path was refused"; fails=$((fails + 1)); }
+[ "$(sha256sum "$T/in.off")" = "$sum_before" ] || { echo "FAIL: input changed by a report"; fails=$((fails + 1)); }
 check invalid-surface-nan 2 "$DMO" optimize "$H" -o "$T/v.off" --surface sphere:nan,0,0,1
 grep -qF "not a finite number" "$T/err.txt" || { echo "FAIL invalid-surface-nan: message"; fails=$((fails + 1)); }
 check invalid-quality-histogram 2 "$DMO" quality "$H" --histogram -1
