@@ -24,7 +24,8 @@ declare -A allowed=(
 # The layer of each public header.
 declare -A public=(
   [mesh.hpp]=mesh [error.hpp]=mesh [metrics.hpp]=metrics [quality.hpp]=metrics
-  [given_surface.hpp]=geometry [geometry_change.hpp]=surface [optimize.hpp]=optimizer [io.hpp]=io
+  [given_surface.hpp]=geometry [geometry_change.hpp]=surface [io.hpp]=io
+  [optimize.hpp]=optimizer [options.hpp]=optimizer [option_fields.hpp]=optimizer
 )
 bad=0
 check() {  # file layer
