@@ -49,47 +49,41 @@ int element_facets(ElementType type, const std::int32_t* e, std::array<std::arra
 
 }  // namespace
 
-Topology build_topology(ElementType type, std::vector<std::int32_t> elements, std::size_t vertex_count) {
-    Topology t;
-    t.type = type;
-    t.nodes = nodes_per_element(type);
-    t.elements = std::move(elements);
-    t.vertex_elements = vertex_incidence(t.elements, t.nodes, vertex_count);
-    t.on_boundary.assign(vertex_count, 0);
-    t.non_manifold.assign(vertex_count, 0);
+namespace {
 
-    // One pass over each vertex's elements finds its neighbours (sorted) and
-    // its facets. Facets are grouped by their vertex set; groups of 1 are
-    // boundary, > 2 non-manifold. Each facet is visited once, from its smallest
-    // vertex v, and matched within v's small list by a 64-bit key of its other
-    // vertices: no mesh-sized temporaries, and the same order as one global
-    // sort of the sorted vertex triples.
-    const int facet_nodes = type == ElementType::Tetrahedron ? 3 : 2;
-    struct Entry {
-        std::uint64_t key;  ///< the facet's other vertices (sorted)
-        std::uint32_t element;
-        std::uint8_t facet;
-        bool operator<(const Entry& o) const { return key < o.key; }
-    };
-    struct Found {
-        std::vector<std::int32_t> neighbors;     ///< the chunk's neighbour lists, concatenated
-        std::vector<std::int32_t> boundary;      ///< oriented boundary facets
-        std::vector<std::int32_t> non_manifold;  ///< vertices of facets shared by more than two elements
-        std::size_t non_manifold_facets = 0;
-    };
-    // Small meshes in one chunk: a parallel region costs more than the work.
-    const int chunk_count = vertex_count < 1024 ? 1 : std::max(1, omp_get_max_threads());
-    std::vector<Found> found(static_cast<std::size_t>(chunk_count));
-    std::vector<std::int32_t> neighbor_count(vertex_count, 0);
-    // The chunks' buffers are sized here, on the calling thread, before the
-    // parallel pass: fresh memory costs page faults (on virtual machines
-    // milliseconds per megabyte), and a list that grows by doubling touches
-    // twice its size. The first chunk's list holds room for every list, so it
-    // becomes the result without a copy.
-    struct Marks {
-        std::vector<std::int32_t> seen, slot;
-    };
-    std::vector<Marks> marks(found.size());
+// One pass over each vertex's elements finds its neighbours (sorted) and its
+// facets. Facets are grouped by their vertex set; groups of 1 are boundary,
+// > 2 non-manifold. Each facet is visited once, from its smallest vertex v,
+// and matched within v's small list by a 64-bit key of its other vertices: no
+// mesh-sized temporaries, and the same order as one global sort of the sorted
+// vertex triples.
+struct FacetEntry {
+    std::uint64_t key;  ///< the facet's other vertices (sorted)
+    std::uint32_t element;
+    std::uint8_t facet;
+    bool operator<(const FacetEntry& o) const { return key < o.key; }
+};
+
+// What one chunk of vertices finds.
+struct ChunkResult {
+    std::vector<std::int32_t> neighbors;     ///< the chunk's neighbour lists, concatenated
+    std::vector<std::int32_t> boundary;      ///< oriented boundary facets
+    std::vector<std::int32_t> non_manifold;  ///< vertices of facets shared by more than two elements
+    std::size_t non_manifold_facets = 0;
+    std::vector<std::int32_t> seen, slot;    ///< per vertex: listed for which v; its place in v's sorted one-ring
+};
+
+std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+// The chunks' buffers are sized on the calling thread, before the parallel
+// pass: fresh memory costs page faults (on virtual machines milliseconds per
+// megabyte), and a list that grows by doubling touches twice its size. The
+// first chunk's list holds room for every list, so it becomes the result
+// without a copy.
+std::vector<ChunkResult> reserve_chunks(const Topology& t, std::size_t vertex_count, int chunk_count) {
+    std::vector<ChunkResult> found(static_cast<std::size_t>(chunk_count));
     // A vertex writes all corners of its elements before keeping the new ones.
     std::size_t widest = 0;
     for (std::size_t v = 0; v < vertex_count; ++v) widest = std::max(widest, t.vertex_elements.row(v).size());
@@ -103,10 +97,10 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
     // tail still spreads the set-up's memory over more (2 MiB) pages. Other
     // meshes grow the list.
     const std::size_t all_incidences = t.vertex_elements.items.size();
-    const double per_item = type == ElementType::Tetrahedron ? 2.75 : type == ElementType::Quad ? 4.5 : 2.25;
+    const double per_item = t.type == ElementType::Tetrahedron ? 2.75 : t.type == ElementType::Quad ? 4.5 : 2.25;
     const auto expected = static_cast<std::size_t>(per_item * static_cast<double>(vertex_count + t.element_count())) + 64;
     for (int c = 0; c < chunk_count; ++c) {
-        // The chunks of for_vertex_chunks below; chunk 0 holds room for all.
+        // The chunks of for_vertex_chunks; chunk 0 holds room for all.
         const std::size_t begin = chunk_begin(vertex_count, c, chunk_count),
                           end = c == 0 ? vertex_count : chunk_begin(vertex_count, c + 1, chunk_count);
         const auto incidences = static_cast<std::size_t>(t.vertex_elements.offsets[end] - t.vertex_elements.offsets[begin]);
@@ -114,121 +108,165 @@ Topology build_topology(ElementType type, std::vector<std::int32_t> elements, st
                                                                              static_cast<double>(incidences) /
                                                                              static_cast<double>(all_incidences))
                                                  : 0;
-        found[static_cast<std::size_t>(c)].neighbors.reserve(std::min((nodes - 1) * incidences, share) + nodes * widest);
-        marks[static_cast<std::size_t>(c)].seen.assign(vertex_count, -1);
-        marks[static_cast<std::size_t>(c)].slot.assign(vertex_count, 0);
+        ChunkResult& r = found[static_cast<std::size_t>(c)];
+        r.neighbors.reserve(std::min((nodes - 1) * incidences, share) + nodes * widest);
+        r.seen.assign(vertex_count, -1);
+        r.slot.assign(vertex_count, 0);
     }
-    const int chunks = for_vertex_chunks(vertex_count, chunk_count, [&](std::size_t begin, std::size_t end, int chunk) {
-        Found& out = found[static_cast<std::size_t>(chunk)];
-        std::array<std::array<std::int32_t, 3>, 4> local{};
-        std::vector<Entry> bucket, single;
-        std::vector<std::int32_t>& seen = marks[static_cast<std::size_t>(chunk)].seen;  // seen[w] == v: w already listed for v
-        std::vector<std::int32_t>& slot = marks[static_cast<std::size_t>(chunk)].slot;  // slot[w]: w's place in v's sorted one-ring
-        std::vector<std::uint8_t> uses;                     // per pair of ring places: elements with that facet (up to 3)
-        for (std::size_t v = begin; v < end; ++v) {
-            const auto vi = static_cast<std::int32_t>(v);
-            bucket.clear();
-            const std::size_t first = out.neighbors.size();
-            out.neighbors.resize(first + t.vertex_elements.row(v).size() * static_cast<std::size_t>(t.nodes));
-            std::int32_t* dst = out.neighbors.data() + first;
-            std::size_t kept = 0;
-            seen[v] = vi;  // v is not its own neighbour
-            for (std::int32_t e : t.vertex_elements.row(v)) {
-                const std::int32_t* el = &t.elements[static_cast<std::size_t>(e) * t.nodes];
-                for (int j = 0; j < t.nodes; ++j) keep_if_new(el[j], vi, seen, dst, kept);
-                if (type == ElementType::Tetrahedron) {
-                    // Facet f leaves out vertex f; v lists those of its facets where it
-                    // is the smallest: all three when it is the element's smallest
-                    // vertex, the one leaving out the only smaller vertex, else none.
-                    int p = 0, smaller = 0, q = -1;
-                    for (int j = 0; j < 4; ++j) {
-                        if (el[j] == vi) p = j;
-                        else if (el[j] < vi) ++smaller, q = j;
-                    }
-                    if (smaller >= 2) continue;
-                    for (int f = 0; f < 4; ++f) {
-                        if (f == p || (smaller == 1 && f != q)) continue;
-                        std::int32_t a = -1, b = -1;
-                        for (int j = 0; j < 4; ++j)
-                            if (j != p && j != f) (a < 0 ? a : b) = el[j];
-                        if (a > b) std::swap(a, b);
-                        const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-                        bucket.push_back({key, static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
-                    }
-                    continue;
-                }
-                const int count = element_facets(type, el, local);
-                for (int f = 0; f < count; ++f) {
-                    std::array<std::int32_t, 3> k = local[f];
-                    std::sort(k.begin(), k.begin() + facet_nodes);
-                    if (k[0] != vi) continue;  // listed from its smallest vertex only
-                    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k[1])) << 32) |
-                                              (facet_nodes == 3 ? static_cast<std::uint32_t>(k[2]) : 0u);
-                    bucket.push_back({key, static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
-                }
-            }
-            out.neighbors.resize(first + kept);
-            std::sort(out.neighbors.begin() + static_cast<std::ptrdiff_t>(first), out.neighbors.end());
-            neighbor_count[v] = static_cast<std::int32_t>(out.neighbors.size() - first);
-            // Facets counted by the ring places of their other vertices (no sort of
-            // the whole list): those used once are boundary, listed in key order as
-            // the sort below would; a vertex with a facet used more often takes the sort.
-            const std::size_t degree = kept;
-            const std::size_t cells = facet_nodes == 3 ? degree * degree : degree;
-            if (uses.size() < cells) uses.resize(cells, 0);
-            for (std::size_t i = 0; i < degree; ++i) slot[static_cast<std::size_t>(dst[i])] = static_cast<std::int32_t>(i);
-            const auto cell = [&](const Entry& x) {
-                const auto a = static_cast<std::size_t>(slot[static_cast<std::size_t>(x.key >> 32)]);
-                return facet_nodes == 3 ? a * degree + static_cast<std::size_t>(slot[static_cast<std::size_t>(x.key & 0xffffffffu)]) : a;
-            };
-            bool shared_more = false;
-            for (const Entry& x : bucket) {
-                std::uint8_t& u = uses[cell(x)];
-                u = static_cast<std::uint8_t>(u + (u < 3));
-                shared_more = shared_more || u > 2;
-            }
-            if (!shared_more) {
-                single.clear();
-                for (const Entry& x : bucket)
-                    if (uses[cell(x)] == 1) single.push_back(x);
-                for (const Entry& x : bucket) uses[cell(x)] = 0;
-                std::sort(single.begin(), single.end());
-                for (const Entry& x : single) {
-                    element_facets(type, &t.elements[static_cast<std::size_t>(x.element) * t.nodes], local);
-                    const auto& oriented = local[x.facet];
-                    out.boundary.insert(out.boundary.end(), oriented.begin(), oriented.begin() + facet_nodes);
-                }
-                continue;
-            }
-            for (const Entry& x : bucket) uses[cell(x)] = 0;
-            std::sort(bucket.begin(), bucket.end());
-            for (std::size_t i = 0; i < bucket.size();) {
-                std::size_t j = i + 1;
-                while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
-                element_facets(type, &t.elements[static_cast<std::size_t>(bucket[i].element) * t.nodes], local);
-                const auto& oriented = local[bucket[i].facet];
-                if (j - i == 1) {
-                    out.boundary.insert(out.boundary.end(), oriented.begin(), oriented.begin() + facet_nodes);
-                } else if (j - i > 2) {
-                    ++out.non_manifold_facets;
-                    out.non_manifold.insert(out.non_manifold.end(), oriented.begin(), oriented.begin() + facet_nodes);
-                }
-                i = j;
-            }
+    return found;
+}
+
+// Scans the vertices of one chunk.
+class VertexScan {
+public:
+    VertexScan(const Topology& t, ChunkResult& out)
+        : t_(t), out_(out), facet_nodes_(t.type == ElementType::Tetrahedron ? 3 : 2) {}
+
+    /// Appends v's sorted one-ring to out.neighbors (returns its size) and
+    /// its boundary and non-manifold facets to out.
+    std::size_t scan(std::size_t v) {
+        const auto vi = static_cast<std::int32_t>(v);
+        bucket_.clear();
+        const std::size_t first = out_.neighbors.size();
+        out_.neighbors.resize(first + t_.vertex_elements.row(v).size() * static_cast<std::size_t>(t_.nodes));
+        std::int32_t* dst = out_.neighbors.data() + first;
+        std::size_t kept = 0;
+        out_.seen[v] = vi;  // v is not its own neighbour
+        for (std::int32_t e : t_.vertex_elements.row(v)) {
+            const std::int32_t* el = &t_.elements[static_cast<std::size_t>(e) * t_.nodes];
+            for (int j = 0; j < t_.nodes; ++j) keep_if_new(el[j], vi, out_.seen, dst, kept);
+            if (t_.type == ElementType::Tetrahedron) list_tet_facets(el, e, vi);
+            else list_edge_facets(el, e, vi);
         }
-    });
+        out_.neighbors.resize(first + kept);
+        std::sort(out_.neighbors.begin() + static_cast<std::ptrdiff_t>(first), out_.neighbors.end());
+        classify_facets(out_.neighbors.data() + first, kept);
+        return kept;
+    }
+
+private:
+    // Facet f leaves out vertex f; v lists those of its facets where it is the
+    // smallest: all three when it is the element's smallest vertex, the one
+    // leaving out the only smaller vertex, else none.
+    void list_tet_facets(const std::int32_t* el, std::int32_t e, std::int32_t vi) {
+        int p = 0, smaller = 0, q = -1;
+        for (int j = 0; j < 4; ++j) {
+            if (el[j] == vi) p = j;
+            else if (el[j] < vi) ++smaller, q = j;
+        }
+        if (smaller >= 2) return;
+        for (int f = 0; f < 4; ++f) {
+            if (f == p || (smaller == 1 && f != q)) continue;
+            std::int32_t a = -1, b = -1;
+            for (int j = 0; j < 4; ++j)
+                if (j != p && j != f) (a < 0 ? a : b) = el[j];
+            if (a > b) std::swap(a, b);
+            bucket_.push_back({pair_key(a, b), static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
+        }
+    }
+
+    // Triangle and quad edges, listed from their smallest vertex only.
+    void list_edge_facets(const std::int32_t* el, std::int32_t e, std::int32_t vi) {
+        const int count = element_facets(t_.type, el, local_);
+        for (int f = 0; f < count; ++f) {
+            std::array<std::int32_t, 3> k = local_[f];
+            std::sort(k.begin(), k.begin() + facet_nodes_);
+            if (k[0] != vi) continue;
+            bucket_.push_back({pair_key(k[1], 0), static_cast<std::uint32_t>(e), static_cast<std::uint8_t>(f)});
+        }
+    }
+
+    void emit(const FacetEntry& x, std::vector<std::int32_t>& to) {
+        element_facets(t_.type, &t_.elements[static_cast<std::size_t>(x.element) * t_.nodes], local_);
+        const auto& oriented = local_[x.facet];
+        to.insert(to.end(), oriented.begin(), oriented.begin() + facet_nodes_);
+    }
+
+    // Facets counted by the ring places of their other vertices (no sort of
+    // the whole list): those used once are boundary, listed in key order as
+    // the sort below would; a vertex with a facet used more often takes the sort.
+    void classify_facets(const std::int32_t* ring, std::size_t degree) {
+        const std::size_t cells = facet_nodes_ == 3 ? degree * degree : degree;
+        if (uses_.size() < cells) uses_.resize(cells, 0);
+        for (std::size_t i = 0; i < degree; ++i) out_.slot[static_cast<std::size_t>(ring[i])] = static_cast<std::int32_t>(i);
+        const auto cell = [&](const FacetEntry& x) {
+            const auto a = static_cast<std::size_t>(out_.slot[static_cast<std::size_t>(x.key >> 32)]);
+            return facet_nodes_ == 3 ? a * degree + static_cast<std::size_t>(out_.slot[static_cast<std::size_t>(x.key & 0xffffffffu)]) : a;
+        };
+        bool shared_more = false;
+        for (const FacetEntry& x : bucket_) {
+            std::uint8_t& u = uses_[cell(x)];
+            u = static_cast<std::uint8_t>(u + (u < 3));
+            shared_more = shared_more || u > 2;
+        }
+        if (!shared_more) {
+            single_.clear();
+            for (const FacetEntry& x : bucket_)
+                if (uses_[cell(x)] == 1) single_.push_back(x);
+            for (const FacetEntry& x : bucket_) uses_[cell(x)] = 0;
+            std::sort(single_.begin(), single_.end());
+            for (const FacetEntry& x : single_) emit(x, out_.boundary);
+            return;
+        }
+        for (const FacetEntry& x : bucket_) uses_[cell(x)] = 0;
+        std::sort(bucket_.begin(), bucket_.end());
+        for (std::size_t i = 0; i < bucket_.size();) {
+            std::size_t j = i + 1;
+            while (j < bucket_.size() && bucket_[j].key == bucket_[i].key) ++j;
+            if (j - i == 1) {
+                emit(bucket_[i], out_.boundary);
+            } else if (j - i > 2) {
+                ++out_.non_manifold_facets;
+                emit(bucket_[i], out_.non_manifold);
+            }
+            i = j;
+        }
+    }
+
+    const Topology& t_;
+    ChunkResult& out_;
+    const int facet_nodes_;
+    std::array<std::array<std::int32_t, 3>, 4> local_{};
+    std::vector<FacetEntry> bucket_, single_;
+    std::vector<std::uint8_t> uses_;  ///< per pair of ring places: elements with that facet (up to 3)
+};
+
+// The chunks' results in vertex order.
+void merge_chunks(Topology& t, std::vector<ChunkResult>& found, int chunks, const std::vector<std::int32_t>& neighbor_count) {
+    const std::size_t vertex_count = neighbor_count.size();
     t.vertex_neighbors.offsets.assign(vertex_count + 1, 0);
     for (std::size_t v = 0; v < vertex_count; ++v)
         t.vertex_neighbors.offsets[v + 1] = t.vertex_neighbors.offsets[v] + neighbor_count[v];
     t.vertex_neighbors.items = std::move(found[0].neighbors);
     for (int c = 0; c < chunks; ++c) {
-        const Found& f = found[static_cast<std::size_t>(c)];
+        const ChunkResult& f = found[static_cast<std::size_t>(c)];
         if (c > 0) t.vertex_neighbors.items.insert(t.vertex_neighbors.items.end(), f.neighbors.begin(), f.neighbors.end());
         t.boundary_facets.insert(t.boundary_facets.end(), f.boundary.begin(), f.boundary.end());
         for (std::int32_t v : f.boundary) t.on_boundary[v] = 1;
         for (std::int32_t v : f.non_manifold) t.non_manifold[v] = 1;
         t.non_manifold_facets += f.non_manifold_facets;
     }
+}
+
+}  // namespace
+
+Topology build_topology(ElementType type, std::vector<std::int32_t> elements, std::size_t vertex_count) {
+    Topology t;
+    t.type = type;
+    t.nodes = nodes_per_element(type);
+    t.elements = std::move(elements);
+    t.vertex_elements = vertex_incidence(t.elements, t.nodes, vertex_count);
+    t.on_boundary.assign(vertex_count, 0);
+    t.non_manifold.assign(vertex_count, 0);
+    // Small meshes in one chunk: a parallel region costs more than the work.
+    const int chunk_count = vertex_count < 1024 ? 1 : std::max(1, omp_get_max_threads());
+    std::vector<ChunkResult> found = reserve_chunks(t, vertex_count, chunk_count);
+    std::vector<std::int32_t> neighbor_count(vertex_count, 0);
+    const int chunks = for_vertex_chunks(vertex_count, chunk_count, [&](std::size_t begin, std::size_t end, int chunk) {
+        VertexScan scan(t, found[static_cast<std::size_t>(chunk)]);
+        for (std::size_t v = begin; v < end; ++v) neighbor_count[v] = static_cast<std::int32_t>(scan.scan(v));
+    });
+    merge_chunks(t, found, chunks, neighbor_count);
     return t;
 }
 

@@ -254,48 +254,61 @@ struct OneSided {
     std::size_t samples = 0;
 };
 
-// `twin`: the target's triangle f is the same face as tria's f (one surface
-// before and after vertex moves), so each face's samples search only the
-// target triangles that can be nearest to it (TriangleDistance::candidates).
-OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>& tria, const TriangleDistance& target,
-                   const DeviationOptions& options, bool twin) {
-    OneSided out;
+// Where a surface is sampled: each non-degenerate triangle subdivided into
+// r^2 sub-triangles (r from its area, for about options.samples_per_triangle
+// samples per triangle on average), sampled at their centroids, and every
+// vertex of a triangle.
+struct SamplePlan {
+    std::vector<double> area;               ///< per triangle
+    std::vector<std::int32_t> subdivision;  ///< r per triangle; 0: degenerate, not sampled
+    std::vector<std::size_t> first;         ///< per triangle: its first sample (prefix sums of r^2)
+    std::vector<std::uint8_t> used;         ///< per vertex: a corner of a sampled triangle
+    std::size_t kept = 0;                   ///< sampled triangles
+};
+
+SamplePlan plan_samples(const std::vector<Vec3>& pa, const std::vector<std::int32_t>& tria, const DeviationOptions& options) {
+    SamplePlan plan;
     const std::size_t faces = tria.size() / 3;
-    std::vector<double> area(faces, 0.0);
+    plan.area.assign(faces, 0.0);
+    plan.used.assign(pa.size(), 0);
     double total = 0;
-    std::size_t kept = 0;
-    std::vector<std::uint8_t> used(pa.size(), 0);
     for (std::size_t f = 0; f < faces; ++f) {
         const std::int32_t* t = &tria[3 * f];
         if (degenerate_indices(t)) continue;
         const Vec3 &a = pa[static_cast<std::size_t>(t[0])], &b = pa[static_cast<std::size_t>(t[1])],
                    &c = pa[static_cast<std::size_t>(t[2])];
-        area[f] = 0.5 * norm(cross(b - a, c - a));
-        total += area[f];
-        ++kept;
-        for (int i = 0; i < 3; ++i) used[static_cast<std::size_t>(t[i])] = 1;
+        plan.area[f] = 0.5 * norm(cross(b - a, c - a));
+        total += plan.area[f];
+        ++plan.kept;
+        for (int i = 0; i < 3; ++i) plan.used[static_cast<std::size_t>(t[i])] = 1;
     }
-    if (kept == 0) return out;
-    // Subdivision per triangle and sample offsets.
-    std::vector<std::int32_t> subdivision(faces, 0);
-    std::vector<std::size_t> first(faces + 1, 0);
-    const double density = total > 0 ? options.samples_per_triangle * static_cast<double>(kept) / total : 0.0;
+    plan.subdivision.assign(faces, 0);
+    plan.first.assign(faces + 1, 0);
+    const double density = total > 0 ? options.samples_per_triangle * static_cast<double>(plan.kept) / total : 0.0;
     for (std::size_t f = 0; f < faces; ++f) {
         if (!degenerate_indices(&tria[3 * f]))
-            subdivision[f] = static_cast<std::int32_t>(std::clamp(std::lround(std::sqrt(density * area[f])), 1L, 64L));
-        first[f + 1] = first[f] + static_cast<std::size_t>(subdivision[f]) * static_cast<std::size_t>(subdivision[f]);
+            plan.subdivision[f] = static_cast<std::int32_t>(std::clamp(std::lround(std::sqrt(density * plan.area[f])), 1L, 64L));
+        plan.first[f + 1] = plan.first[f] + static_cast<std::size_t>(plan.subdivision[f]) * static_cast<std::size_t>(plan.subdivision[f]);
     }
-    std::vector<double> dist(first[faces], 0.0), vertex_dist(pa.size(), 0.0);
+    return plan;
+}
+
+// The distances of the plan's samples (dist) and vertices (vertex_dist) to the target.
+// `twin`: the target's triangle f is the same face as tria's f (one surface
+// before and after vertex moves), so each face's samples search only the
+// target triangles that can be nearest to it (TriangleDistance::candidates).
+void measure_samples(const std::vector<Vec3>& pa, const std::vector<std::int32_t>& tria, const TriangleDistance& target,
+                     const SamplePlan& plan, int threads, bool twin, std::vector<double>& dist, std::vector<double>& vertex_dist) {
+    const std::size_t faces = tria.size() / 3;
     // With twin faces a vertex is measured with the candidates of its first face.
     std::vector<std::int32_t> owner;
     if (twin) {
         owner.assign(pa.size(), -1);
         for (std::size_t f = faces; f-- > 0;)
-            if (subdivision[f] > 0)
+            if (plan.subdivision[f] > 0)
                 for (int i = 0; i < 3; ++i) owner[static_cast<std::size_t>(tria[3 * f + static_cast<std::size_t>(i)])] = static_cast<std::int32_t>(f);
     }
     const auto nf = static_cast<std::int64_t>(faces);
-    const int threads = resolve_threads(options.threads);
 #pragma omp parallel num_threads(threads)
     {
         // The hint (last triangle hit by this thread) only seeds the search bound: the
@@ -306,7 +319,7 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
 #pragma omp for schedule(dynamic, 256)
         for (std::int64_t fi = 0; fi < nf; ++fi) {
             const auto f = static_cast<std::size_t>(fi);
-            const std::int32_t r = subdivision[f];
+            const std::int32_t r = plan.subdivision[f];
             if (r == 0) continue;
             const std::int32_t* t = &tria[3 * f];
             const Vec3 &a = pa[static_cast<std::size_t>(t[0])], &b = pa[static_cast<std::size_t>(t[1])],
@@ -318,7 +331,7 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
                 return std::sqrt(hit.dist2);
             };
             const Vec3 e1 = b - a, e2 = c - a;
-            std::size_t s = first[f];
+            std::size_t s = plan.first[f];
             // Centroids of the r^2 sub-triangles: (i + 1/3, j + 1/3) / r and (i + 2/3, j + 2/3) / r.
             for (std::int32_t i = 0; i < r; ++i)
                 for (std::int32_t j = 0; i + j < r; ++j)
@@ -335,28 +348,38 @@ OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>&
         if (!twin) {
 #pragma omp for schedule(dynamic, 256)
             for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(pa.size()); ++vi) {
-                if (!used[static_cast<std::size_t>(vi)]) continue;
+                if (!plan.used[static_cast<std::size_t>(vi)]) continue;
                 const TriangleDistance::Hit hit = target.closest(pa[static_cast<std::size_t>(vi)], hint);
                 hint = hit.triangle;
                 vertex_dist[static_cast<std::size_t>(vi)] = std::sqrt(hit.dist2);
             }
         }
     }
+}
+
+OneSided one_sided(const std::vector<Vec3>& pa, const std::vector<std::int32_t>& tria, const TriangleDistance& target,
+                   const DeviationOptions& options, bool twin) {
+    OneSided out;
+    const SamplePlan plan = plan_samples(pa, tria, options);
+    if (plan.kept == 0) return out;
+    const std::size_t faces = tria.size() / 3;
+    std::vector<double> dist(plan.first[faces], 0.0), vertex_dist(pa.size(), 0.0);
+    measure_samples(pa, tria, target, plan, resolve_threads(options.threads), twin, dist, vertex_dist);
     // Serial, ordered reduction: independent of the thread count.
     for (std::size_t f = 0; f < faces; ++f) {
-        const std::size_t count = first[f + 1] - first[f];
+        const std::size_t count = plan.first[f + 1] - plan.first[f];
         if (count == 0) continue;
-        const double w = area[f] / static_cast<double>(count);
-        for (std::size_t s = first[f]; s < first[f + 1]; ++s) {
+        const double w = plan.area[f] / static_cast<double>(count);
+        for (std::size_t s = plan.first[f]; s < plan.first[f + 1]; ++s) {
             out.max = std::max(out.max, dist[s]);
             out.weighted_sum += w * dist[s];
             out.weighted_sq += w * dist[s] * dist[s];
         }
-        out.weight += area[f];
+        out.weight += plan.area[f];
         out.samples += count;
     }
     for (std::size_t v = 0; v < pa.size(); ++v)
-        if (used[v]) out.max = std::max(out.max, vertex_dist[v]), ++out.samples;
+        if (plan.used[v]) out.max = std::max(out.max, vertex_dist[v]), ++out.samples;
     return out;
 }
 
