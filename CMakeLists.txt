@@ -96,6 +96,7 @@ endif()
 if(DMO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(DMO_BUILD_FUZZ)
+# The reader fuzz harness: libFuzzer targets (DMO_BUILD_FUZZ), else its corpus replay tests.
+if(DMO_BUILD_FUZZ OR DMO_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()

@@ -1,5 +1,7 @@
-// libFuzzer entry point for one reader (chosen by DMO_FUZZ_FORMAT_<name>).
-// Any input must end in a parsed mesh or an InputError; nothing else.
+// The fuzz harness of one reader (chosen by DMO_FUZZ_FORMAT_<name>): any input
+// must end in a valid mesh or an InputError, nothing else (no other exception,
+// crash, sanitizer report or leak). Linked with libFuzzer for fuzzing (preset
+// `fuzz`) and with replay_main.cpp for the corpus replay tests (ctest).
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -31,10 +33,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
 #elif defined(DMO_FUZZ_FORMAT_vtu)
         mesh = dmo::io::read_vtu(data, "fuzz.vtu");
 #elif defined(DMO_FUZZ_FORMAT_tetgen)
-        // Split the input in two at the first NUL byte: .node part, .ele part.
+        // "<.node text> NUL <.ele text>": split at the first NUL byte.
         const std::size_t cut = data.find('\0');
         mesh = dmo::io::read_tetgen(data.substr(0, cut), cut == std::string::npos ? "" : data.substr(cut + 1),
                                     "fuzz.node");
+#else
+#error "define DMO_FUZZ_FORMAT_<format>"
 #endif
         dmo::validate(mesh, "fuzz");
     } catch (const dmo::InputError&) {
