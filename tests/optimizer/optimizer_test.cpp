@@ -7,6 +7,9 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "dmo/error.hpp"
 #include "dmo/geometry.hpp"
@@ -284,36 +287,58 @@ TEST(Optimizer, SurfaceTrianglesAreTheInputsSurface) {
     EXPECT_THROW(compare_geometry(cube.points, cube, {0, -1, 2}), InputError);
 }
 
-// Degenerate input: an element that names a vertex twice (its vertices are
-// held as non-manifold) must neither crash the run (the sanitizer build runs
-// this too) nor make anything worse.
-TEST(Optimizer, ElementNamingAVertexTwiceIsHarmless) {
+// Degenerate input: an element that names a vertex twice. optimize accepts
+// the mesh: the element's repeated facets count as non-manifold, so its
+// vertices are held fixed (bit for bit, with a warning) while the rest of the
+// mesh is optimised as usual. No crash either (the sanitizer build runs this).
+TEST(Optimizer, ElementNamingAVertexTwiceIsHeldAndTheRestOptimised) {
     const auto inside = [](const Vec3& p) {
         return p[0] > 0 && p[0] < 1 && p[1] > 0 && p[1] < 1 && p[2] > 0 && p[2] < 1;
     };
     Mesh tet = test::jittered_tet_cube(3, 0.2);
     auto& c = tet.blocks[0].nodes;
     // Interior vertices repeated: (a, b, v, v) and (a, v, b, v).
+    std::vector<std::size_t> tet_degenerate;
     bool late = false, early = false;
     for (std::size_t e = 0; e < tet.blocks[0].size() && !(late && early); ++e) {
         std::int32_t* el = &c[4 * e];
-        if (!late && inside(tet.points[static_cast<std::size_t>(el[2])])) el[3] = el[2], late = true;
-        else if (!early && inside(tet.points[static_cast<std::size_t>(el[1])])) el[3] = el[1], early = true;
+        if (!late && inside(tet.points[static_cast<std::size_t>(el[2])])) el[3] = el[2], late = true, tet_degenerate.push_back(e);
+        else if (!early && inside(tet.points[static_cast<std::size_t>(el[1])])) el[3] = el[1], early = true, tet_degenerate.push_back(e);
     }
     ASSERT_TRUE(late && early);
-    Mesh sphere = test::jittered_icosphere(2, 0.1);
-    sphere.blocks[0].nodes[2] = sphere.blocks[0].nodes[1];  // (a, v, v): a collapsed edge
-    for (Mesh* m : {&tet, &sphere}) {
-        const double before = min_quality(*m);
-        OptimizeOptions o = quick(2);
-        try {
-            const OptimizeReport r = optimize(*m, o);
-            EXPECT_GE(min_quality(*m), before);
-            EXPECT_GT(r.vertex_updates, 0u);
-            EXPECT_GT(r.vertices.non_manifold, 0u);
-        } catch (const InputError&) {
-            // refusing the mesh with a message is fine too
-        }
+    // (a, v, v): a collapsed edge, on a surface and in the plane (cell (2, 2) of 6 x 6).
+    Mesh sphere = test::jittered_icosphere(3, 0.3), square = test::jittered_square(6, 0.3, false);
+    sphere.blocks[0].nodes[2] = sphere.blocks[0].nodes[1];
+    const std::size_t cell = 2 * (6 * 2 + 2);
+    square.blocks[0].nodes[3 * cell + 2] = square.blocks[0].nodes[3 * cell + 1];
+    const std::pair<Mesh*, std::vector<std::size_t>> cases[] = {{&tet, tet_degenerate}, {&sphere, {0}}, {&square, {cell}}};
+    for (const auto& [m, degenerate] : cases) {
+        SCOPED_TRACE(m == &tet ? "tets" : m == &sphere ? "surface triangles" : "planar triangles");
+        const Mesh input = *m;
+        const ElementBlock& block = input.blocks[0];
+        const std::size_t k = block.nodes.size() / block.size();
+        std::vector<std::int32_t> held;
+        for (std::size_t e : degenerate) held.insert(held.end(), block.nodes.begin() + static_cast<std::ptrdiff_t>(k * e),
+                                                     block.nodes.begin() + static_cast<std::ptrdiff_t>(k * (e + 1)));
+        std::sort(held.begin(), held.end());
+        held.erase(std::unique(held.begin(), held.end()), held.end());
+
+        const OptimizeReport r = optimize(*m, quick(2));  // no InputError: the mesh is accepted
+
+        for (std::int32_t v : held) EXPECT_EQ(m->points[static_cast<std::size_t>(v)], input.points[static_cast<std::size_t>(v)]) << v;
+        EXPECT_GE(r.vertices.non_manifold, held.size());
+        EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(),
+                                [](const std::string& w) { return w.find("non-manifold facets") != std::string::npos; }));
+        // The other elements are optimised: their mean rises, their minimum does not fall.
+        const std::vector<double> q0 = element_qualities(input, Metric::MeanRatio), q1 = element_qualities(*m, Metric::MeanRatio);
+        double min0 = 1e300, min1 = 1e300, sum0 = 0, sum1 = 0;
+        for (std::size_t e = 0; e < q0.size(); ++e)
+            if (std::find(degenerate.begin(), degenerate.end(), e) == degenerate.end())
+                min0 = std::min(min0, q0[e]), min1 = std::min(min1, q1[e]), sum0 += q0[e], sum1 += q1[e];
+        EXPECT_GT(r.vertex_updates, 0u);
+        EXPECT_GT(sum1, sum0);
+        EXPECT_GE(min1, min0);
+        EXPECT_GE(min_quality(*m), min_quality(input));
     }
 }
 
