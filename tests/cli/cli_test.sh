@@ -20,25 +20,31 @@ check() {  # check NAME EXPECTED_RC CMD...
         echo "ok   $name"
     fi
 }
+check_error() {  # check_error NAME EXPECTED_RC MESSAGE CMD...: also the error names its cause
+    local name="$1" want="$2" message="$3"
+    shift 3
+    check "$name" "$want" "$@"
+    grep -qF -- "$message" "$T/err.txt" || { echo "FAIL $name: no '$message' in:"; cat "$T/err.txt"; fails=$((fails + 1)); }
+}
 
 check version 0 "$DMO" --version
 check help 0 "$DMO" --help
-check no-subcommand 2 "$DMO"
-check unknown-option 2 "$DMO" optimize "$DATA/transition4to1.off" -o "$T/a.off" --bogus
-check bad-metric 2 "$DMO" optimize "$DATA/transition4to1.off" -o "$T/a.off" --metric nope
-check bad-grid 2 "$DMO" optimize "$DATA/transition4to1.off" -o "$T/a.off" --grid 1
-check missing-input 3 "$DMO" optimize "$T/does-not-exist.off" -o "$T/a.off"
+check_error no-subcommand 2 "A subcommand is required" "$DMO"
+check_error unknown-option 2 "argument was not expected: --bogus" "$DMO" optimize "$DATA/transition4to1.off" -o "$T/a.off" --bogus
+check_error bad-metric 2 "unknown metric 'nope'" "$DMO" optimize "$DATA/transition4to1.off" -o "$T/a.off" --metric nope
+check_error bad-grid 2 "grid must be at least 3 candidates per axis (got 1)" "$DMO" optimize "$DATA/transition4to1.off" -o "$T/a.off" --grid 1
+check_error missing-input 3 "$T/does-not-exist.off: cannot open for reading" "$DMO" optimize "$T/does-not-exist.off" -o "$T/a.off"
 [ -e "$T/a.off" ] && { echo "FAIL: output written after a failure"; fails=$((fails + 1)); }
 
 cp "$DATA/transition4to1.off" "$T/in.off"
 sum_before=$(sha256sum "$T/in.off")
-check refuse-overwrite 2 "$DMO" optimize "$T/in.off" -o "$T/in.off"
-check refuse-overwrite-alias 2 "$DMO" optimize "$T/in.off" -o "$T/./in.off"
+check_error refuse-overwrite 2 "output '$T/in.off' is the input file" "$DMO" optimize "$T/in.off" -o "$T/in.off"
+check_error refuse-overwrite-alias 2 "output '$T/./in.off' is the input file" "$DMO" optimize "$T/in.off" -o "$T/./in.off"
 [ "$(sha256sum "$T/in.off")" = "$sum_before" ] || { echo "FAIL: input changed"; fails=$((fails + 1)); }
 
-check unwritable-output 4 "$DMO" optimize "$T/in.off" -o "$T/no/such/dir/out.off"
-check surface-on-tets-refused 2 "$DMO" optimize "$DATA/cube_tet.msh" -o "$T/c.msh" --surface sphere:0,0,0,1
-check bad-surface-spec 2 "$DMO" optimize "$DATA/hemisphere.off" -o "$T/h.off" --surface torus:1
+check_error unwritable-output 4 "$T/no/such/dir/out.off: cannot create a temporary file in '$T/no/such/dir'" "$DMO" optimize "$T/in.off" -o "$T/no/such/dir/out.off"
+check_error surface-on-tets-refused 2 "a given surface applies to surface meshes only (this mesh is tetrahedral)" "$DMO" optimize "$DATA/cube_tet.msh" -o "$T/c.msh" --surface sphere:0,0,0,1
+check_error bad-surface-spec 2 "--surface 'torus:1': unknown surface" "$DMO" optimize "$DATA/hemisphere.off" -o "$T/h.off" --surface torus:1
 
 # Optimise with a report; the report must be JSON with the documented keys.
 check optimize-report 0 "$DMO" optimize "$T/in.off" -o "$T/out.vtu" --report "$T/r.json" --iterations 5
@@ -126,15 +132,13 @@ for bad in "--focus -1:focus" "--stall-sweeps -1:stall sweeps" "--min-feature-ed
     check "invalid $args" 2 "$DMO" optimize "$H" -o "$T/v.off" $args
     grep -qF -- "$word" "$T/err.txt" || { echo "FAIL invalid $args: message does not name '$word'"; fails=$((fails + 1)); }
 done
-check invalid-surface-nan 2 "$DMO" optimize "$H" -o "$T/v.off" --surface sphere:nan,0,0,1
-grep -qF "not a finite number" "$T/err.txt" || { echo "FAIL invalid-surface-nan: message"; fails=$((fails + 1)); }
-check invalid-quality-histogram 2 "$DMO" quality "$H" --histogram -1
+check_error invalid-surface-nan 2 "--surface 'sphere:nan,0,0,1': 'nan' is not a finite number" "$DMO" optimize "$H" -o "$T/v.off" --surface sphere:nan,0,0,1
+check_error invalid-quality-histogram 2 "--histogram must be within [0, 10000] (got -1)" "$DMO" quality "$H" --histogram -1
 
 # Non-finite and overflowing coordinates, devices as input: exit 3 naming the file.
 printf 'OFF\n3 1 0\n0 0 0\n1e308 0 0\n0 1 0\n3 0 1 2\n' >"$T/huge.off"
-check huge-coordinate 3 "$DMO" optimize "$T/huge.off" -o "$T/h.off"
-grep -qF "huge.off" "$T/err.txt" || { echo "FAIL huge-coordinate: file not named"; fails=$((fails + 1)); }
-check device-input 3 timeout 20 "$DMO" optimize /dev/zero --format off -o "$T/z.off"
+check_error huge-coordinate 3 "$T/huge.off: vertex 2 has a coordinate of magnitude above 1e100" "$DMO" optimize "$T/huge.off" -o "$T/h.off"
+check_error device-input 3 "/dev/zero: is a device or socket, not a mesh file" timeout 20 "$DMO" optimize /dev/zero --format off -o "$T/z.off"
 
 # Folded inputs: the centre of a 3x3 grid mirrored out of its ring is untangled
 # (exit 0); a folded triangle whose vertices are all fixed stays and is listed (exit 5).
@@ -171,7 +175,7 @@ grep -q "remain" "$T/err.txt" || { echo "FAIL folded-stuck: remaining elements n
 # a named pipe (stays a pipe), a symbolic link (stays a link, its target written).
 check stdout-output 0 "$DMO" convert "$H" - --output-format off
 head -1 "$T/out.txt" | grep -q OFF || { echo "FAIL stdout-output: no mesh on standard output"; fails=$((fails + 1)); }
-check stdout-needs-format 2 "$DMO" convert "$H" -
+check_error stdout-needs-format 2 "standard output (-) has no extension: name the format with --output-format" "$DMO" convert "$H" -
 mkfifo "$T/pipe"
 cat "$T/pipe" >"$T/from_pipe.off" &
 reader=$!
@@ -182,14 +186,22 @@ ln -s "$T/link_target.off" "$T/link.off"
 check symlink-output 0 "$DMO" convert "$H" "$T/link.off"
 [ -L "$T/link.off" ] && [ -s "$T/link_target.off" ] && echo "ok   symlink-kept" || { echo "FAIL symlink-output"; fails=$((fails + 1)); }
 
-# Every malformed input: exit 3, a message naming the file, no output, no crash.
+# Every malformed input: exit 3, no output, no crash, and the message of
+# tests/cli/bad_input_messages.txt: the file (TetGen: the .node or .ele part),
+# where in it and what is wrong.
+MESSAGES="$ROOT/tests/cli/bad_input_messages.txt"
 for bad in "$ROOT"/tests/data/bad/*; do
     name=$(basename "$bad")
     case "$name" in *.ele) continue ;; esac
+    want=$(awk -F '\t' -v n="$name" '$1 == n { print $2 }' "$MESSAGES")
+    if [ -z "$want" ]; then
+        echo "FAIL bad-input $name: no expected message in $MESSAGES"; fails=$((fails + 1)); continue
+    fi
     timeout 20 "$DMO" convert "$bad" "$T/bad_out.vtk" >/dev/null 2>"$T/err.txt"
     rc=$?
-    if [ "$rc" -ne 3 ] || [ -e "$T/bad_out.vtk" ] || ! grep -qF "${name%.*}" "$T/err.txt"; then  # TetGen: .node or .ele
-        echo "FAIL bad-input $name: exit $rc"; cat "$T/err.txt"; fails=$((fails + 1)); rm -f "$T/bad_out.vtk"
+    if [ "$rc" -ne 3 ] || [ -e "$T/bad_out.vtk" ] || ! grep -qF -- "$ROOT/tests/data/bad/$want" "$T/err.txt"; then
+        echo "FAIL bad-input $name: exit $rc, expected 3 and the message '$want'"; cat "$T/err.txt"
+        fails=$((fails + 1)); rm -f "$T/bad_out.vtk"
     fi
 done
 echo "bad-input corpus checked"
