@@ -55,15 +55,15 @@ for t in "${TARGETS[@]}"; do
   rc=0
   "$bin" -max_total_time="$TIME" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$work/artifacts/" "$work/corpus" > "$work/log.txt" 2>&1 || rc=$?
-  stats="$(grep -E '^#[0-9]+' "$work/log.txt" | tail -n 1 | sed -E 's/ (lim|exec\/s|rss):.*//' || true)"
-  stats="$stats, $(grep -E '^stat::number_of_executed_units' "$work/log.txt" | sed 's/.*: //') runs"
+  stats="$(grep -E '^#[0-9]+' "$work/log.txt" | tail -n 1 |
+           sed -E 's/^#([0-9]+)[^c]*cov: ([0-9]+) ft: ([0-9]+) corp: ([^ ]+).*/\1 runs, \2 edges, \3 features, corpus \4/' || true)"
   found=()
   for f in "$work"/artifacts/*; do
     case "$(basename "$f")" in crash-*|leak-*|oom-*|timeout-*) found+=("$f") ;; esac
   done
   if [ "$rc" -ne 0 ] || [ ${#found[@]} -gt 0 ]; then
     failed+=("$t")
-    echo "fuzz_$t: FAILED (exit $rc; $stats), log $work/log.txt"
+    echo "fuzz_$t: FAILED (exit $rc${stats:+; $stats}), log $work/log.txt"
     grep -E 'ERROR: |SUMMARY: ' "$work/log.txt" | head -n 4 || true
     mkdir -p "fuzz/crashes/$t"
     for f in "${found[@]}"; do
