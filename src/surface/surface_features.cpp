@@ -329,12 +329,10 @@ void SurfaceModel::classify_vertices(const SurfaceModelOptions& options, const s
 
 // Chains of Feature vertices; neighbour 0 is made "forward" consistently along
 // each chain, starting from its lowest vertex towards that vertex's lower
-// feature neighbour. Then the per-vertex quadratics through the neighbours.
+// feature neighbour.
 void SurfaceModel::build_feature_lines() {
     const std::size_t n = points_.size();
     line_.assign(n, -1);
-    flen_.assign(2 * n, 0.0);
-    curve_.assign(other_frames_.size(), {});  // one per frame slot
     auto is_feature = [&](std::int32_t v) { return v >= 0 && kind_[static_cast<std::size_t>(v)] == SurfaceVertexKind::Feature; };
     // Orient `cur` (reached from `prev`) so that its neighbour `forward_slot` continues away from prev.
     auto orient = [&](std::int32_t cur, std::int32_t prev, int forward_slot) {
@@ -364,22 +362,7 @@ void SurfaceModel::build_feature_lines() {
         }
         line_closed_.push_back(static_cast<std::uint8_t>(closed));
     }
-    line_length_.assign(line_closed_.size(), 0.0);
     counts_.feature_lines = line_closed_.size();
-    for (std::size_t k = 0; k < n; ++k) {
-        if (!is_feature(static_cast<std::int32_t>(k))) continue;
-        const Vec3 A = points_[static_cast<std::size_t>(fnb_[2 * k])] - points_[k];
-        const Vec3 B = points_[static_cast<std::size_t>(fnb_[2 * k + 1])] - points_[k];
-        const double la = norm(A), lb = norm(B);  // positive: zero lengths make Corners
-        flen_[2 * k] = la;
-        flen_[2 * k + 1] = lb;
-        // q(t) = o + t T + t^2 K with q(la) = o + A, q(-lb) = o + B.
-        const Vec3 K = (1.0 / (la + lb)) * ((1.0 / la) * A + (1.0 / lb) * B);
-        CurveCoeffs& q = curve_[static_cast<std::size_t>(frame_slot_[k])];
-        q.half_curv = K;
-        q.tangent = (1.0 / la) * A - la * K;
-        line_length_[static_cast<std::size_t>(line_[k])] += la;  // each segment once, counted at its start
-    }
 }
 
 }  // namespace dmo

@@ -10,7 +10,8 @@
 //     w = a u^2 + b uv + c v^2 (one per vertex, one per sector at feature
 //     vertices), blended by inverse squared distance (eq. 13) into a smooth,
 //     vertex-interpolating surface that does not blend across features;
-//   - a C^2 feature curve through the feature vertices of each feature line;
+//   - feature lines: chains of Feature vertices, each with its two feature
+//     neighbours (the optimizer slides them on the input's feature polylines);
 //   - nearest-original-vertex queries (greedy walk with a certified exit and an
 //     exact k-d tree fallback).
 //
@@ -38,17 +39,6 @@
 // sector that contains the face. So a Smooth vertex next to a crease uses the
 // crease vertices' patches on its own side only.
 //
-// Feature curves. Each Feature vertex k has two feature neighbours; neighbour 0
-// is "forward" consistently along each feature line. Over the segment from k
-// to a neighbour j the curve is C(s) = (1 - l(s)) q_k + l(s) q_j, with q_k the
-// quadratic through k's neighbour 1, k and neighbour 0 (chord-length
-// parameters, so it interpolates all three points and reproduces straight
-// lines exactly), l(s) = 3s^2 - 2s^3 and s the chord fraction. A Corner end
-// contributes no quadratic (l = 0). The result is a C^2 curve that interpolates
-// every feature vertex and is the same curve whichever end evaluates it; its
-// parameter t is chord length (arc length on straight lines), accumulated over
-// segments, so curve_point(k, t) may walk along the feature line past k's
-// neighbours. Open lines end at Corners (t is clamped there); closed lines wrap.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -122,7 +112,7 @@ public:
     /// Finishes a model built with `features_only`: the feature edges become
     /// `feature_edges` (vertex pairs; plus boundary, non-manifold and seam edges)
     /// when `options.feature_angle` is 180, else those of the angle plus the pairs
-    /// given; then sectors, kinds, curves, patches and search structures are built.
+    /// given; then sectors, kinds, feature lines, patches and search structures are built.
     /// The result equals a model constructed with the same arguments.
     void complete(const SurfaceModelOptions& options, const std::vector<std::int32_t>& feature_edges,
                   const std::vector<std::int32_t>& user_corners);
@@ -170,19 +160,6 @@ public:
     /// at their points; equals frame(k).normal at (0, 0). Oriented as frame normals.
     Vec3 surface_normal(std::int32_t k, double u, double v) const;
 
-    /// Feature vertices: the point at chord-length parameter t from o_k along the
-    /// feature curve, t > 0 towards feature neighbour 0. curve_point(k, 0) == o_k.
-    /// Clamped at Corner ends; wraps on closed lines. Other kinds: o_k.
-    Vec3 curve_point(std::int32_t k, double t) const;
-    /// Unit tangent dC/dt there (pointing towards increasing t); zero for other kinds.
-    Vec3 curve_tangent(std::int32_t k, double t) const;
-    /// Parameter t (relative to k) of the point of k's feature curve nearest x,
-    /// searched over up to 32 segments each way from k. 0 for other kinds.
-    double curve_parameter(std::int32_t k, const Vec3& x) const;
-    /// Re-bases (k, t) to the Feature vertex k' of the same line nearest the
-    /// curve point, with t' such that curve_point(k', t') == curve_point(k, t)
-    /// up to rounding. Keeps walks short when a vertex has slid far.
-    std::pair<std::int32_t, double> curve_rebase(std::int32_t k, double t) const;
     /// Feature neighbour i (0 forward, 1 backward) of a Feature vertex; -1 otherwise.
     std::int32_t feature_neighbor(std::int32_t k, int i) const {
         return fnb_[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(i)];
@@ -204,10 +181,6 @@ public:
     /// returns itself).
     std::int32_t nearest_original(const Vec3& x, std::int32_t hint, bool same_kind = true) const;
 
-    /// Convenience: the estimate's point for x, from k = nearest_original(x, hint):
-    /// Smooth k: surface_point(k, parameters(k, x)); Feature k: curve point nearest x; Corner k: o_k.
-    Vec3 project(const Vec3& x, std::int32_t hint) const;
-
     /// Feature edges as vertex pairs (a < b), sorted.
     const std::vector<std::int32_t>& feature_edges() const { return feature_edges_; }
     /// The (non-degenerate) input triangles at edge (a, b); empty when it is not an edge.
@@ -222,9 +195,6 @@ private:
         Frame frame;
         double a = 0, b = 0, c = 0;  ///< w = a u^2 + b uv + c v^2
         std::int32_t vertex = -1;
-    };
-    struct CurveCoeffs {
-        Vec3 tangent{}, half_curv{};  ///< q(t) = o + t * tangent + t^2 * half_curv
     };
     /// The point of patch p above the point at offset e from its frame's origin:
     /// one formula for the one-point maps and the vectorised loops (surface_model.cpp).
@@ -250,17 +220,6 @@ private:
     Vec3 patch_normal(const Patch& p, const Vec3& x) const;
     std::int32_t patch_for_direction(std::int32_t k, double u, double v) const;
     Vec3 blend(std::int32_t patch, const Vec3& x, bool normal, double inv_h2) const;
-    Vec3 segment_point(std::int32_t from, int dir, double tau, Vec3* derivative) const;
-    struct CurveWalk {
-        std::int32_t from = -1;  ///< Feature vertex starting the final segment
-        int dir = 0;             ///< 0: towards neighbour 0 (t grows), 1: towards neighbour 1
-        double tau = 0;          ///< distance along the segment's chord, in [0, length]
-        double excess = 0;       ///< |t| beyond a Corner end (clamped away)
-    };
-    CurveWalk walk_curve(std::int32_t k, double t) const;
-    double segment_length(std::int32_t k, int dir) const {
-        return flen_[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(dir)];
-    }
     std::int32_t walk_nearest(const Vec3& x, std::int32_t start, std::int32_t cls) const;
     bool is_neighbor(std::int32_t a, std::int32_t b) const;
     std::int32_t face_edge(std::int32_t f, std::int32_t a, std::int32_t b) const;  ///< edge id of (a, b) in face f, -1 if none
@@ -290,7 +249,7 @@ private:
     std::vector<SurfaceVertexKind> kind_;
     // Vertex frames: a Smooth vertex's is its patch's (not stored twice); the
     // other vertices with faces keep theirs in other_frames_[frame_slot_[k]]
-    // (and their curves in curve_[frame_slot_[k]]); vertices without faces (-1)
+    // vertices without faces (-1)
     // have the plain frame at their position.
     std::vector<std::int32_t> frame_slot_;
     std::vector<Frame> other_frames_;
@@ -304,11 +263,8 @@ private:
 
     // Feature lines.
     std::vector<std::int32_t> fnb_;   ///< 2 per vertex: feature neighbours (forward, backward), -1 when not Feature
-    std::vector<double> flen_;        ///< 2 per vertex: chord length to each feature neighbour
-    std::vector<CurveCoeffs> curve_;  ///< per frame slot (frame_slot_): Feature vertices' curves, zero for Corners
     std::vector<std::int32_t> line_;  ///< per vertex: feature line id, -1 when not Feature
     std::vector<std::uint8_t> line_closed_;
-    std::vector<double> line_length_;
 
     // Nearest-vertex search.
     std::vector<std::int32_t> class_;  ///< per vertex: search class

@@ -240,32 +240,20 @@ TEST(FeatureDetection, FeatureAngleThreshold) {
     EXPECT_EQ(a.counts().boundary_edges, 16u);
 }
 
-TEST(FeatureDetection, OpenCylinderBoundaryAndCurves) {
+TEST(FeatureDetection, OpenCylinderBoundaryAndFeatureLines) {
     const int segments = 32;
     const Surface s = test::open_cylinder(segments, 8);
     const SurfaceModel m = model_of(s);
     EXPECT_EQ(m.counts().boundary_edges, 2u * segments);
     EXPECT_EQ(m.counts().feature_lines, 2u);
-    double worst = 0;
-    const double h = 2 * std::sin(std::numbers::pi / segments);  // rim edge length
     for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
         const Vec3 p = m.frame(k).origin;
         const bool rim = p[2] == 0.0 || p[2] == 1.0;
         EXPECT_EQ(m.kind(k), rim ? SurfaceVertexKind::Feature : SurfaceVertexKind::Smooth);
         if (!rim) continue;
-        for (int i = -30; i <= 30; ++i) {
-            const double t = 2.5 * h * i / 30.0;
-            const Vec3 c = m.curve_point(k, t);
-            worst = std::max(worst, std::max(std::abs(std::hypot(c[0], c[1]) - 1.0), std::abs(c[2] - p[2])));
-        }
-        // Interpolates the neighbours at their chord distance; parameter ~ arc length.
-        EXPECT_LE(norm(m.curve_point(k, h) - m.frame(m.feature_neighbor(k, 0)).origin), 1e-14);
-        EXPECT_LE(norm(m.curve_point(k, -h) - m.frame(m.feature_neighbor(k, 1)).origin), 1e-14);
-        // A closed line wraps.
-        EXPECT_LE(norm(m.curve_point(k, segments * h) - p), 1e-12);
+        // Both feature neighbours lie on the same rim.
+        for (int i = 0; i < 2; ++i) EXPECT_EQ(m.frame(m.feature_neighbor(k, i)).origin[2], p[2]);
     }
-    std::printf("[ cylinder ] rim curve distance to the circle %.3e (%.3e h^4), h %.4f\n", worst, worst / std::pow(h, 4), h);
-    EXPECT_LT(worst, 0.05 * std::pow(h, 4));
 }
 
 TEST(FeatureDetection, CylinderRimOrientationIsConsistent) {
@@ -275,35 +263,6 @@ TEST(FeatureDetection, CylinderRimOrientationIsConsistent) {
         const std::int32_t f = m.feature_neighbor(k, 0), b = m.feature_neighbor(k, 1);
         EXPECT_EQ(m.feature_neighbor(f, 1), k);
         EXPECT_EQ(m.feature_neighbor(b, 0), k);
-    }
-}
-
-TEST(SurfaceModel, CubeCurvesStayOnEdgesAndEndAtCorners) {
-    const int n = 8;
-    const SurfaceModel m = model_of(test::cube_surface(n));
-    const double h = 1.0 / n;
-    for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
-        if (m.kind(k) != SurfaceVertexKind::Feature) continue;
-        const Vec3 p = m.frame(k).origin;
-        EXPECT_EQ(m.curve_point(k, 0), p);
-        for (int i = -40; i <= 40; ++i) {
-            const double t = 1.2 * i / 40.0;  // walks past corners: clamped there
-            const Vec3 c = m.curve_point(k, t);
-            for (int a = 0; a < 3; ++a)
-                if (p[a] == 0.0 || p[a] == 1.0) {
-                    EXPECT_NEAR(c[a], p[a], 1e-12) << "vertex " << k << " t " << t;
-                }
-            const Vec3 tangent = m.curve_tangent(k, t);
-            EXPECT_NEAR(norm(tangent), 1, 1e-12);
-        }
-        // Parameter is arc length on the straight edge.
-        const Vec3 c = m.curve_point(k, 0.37 * h);
-        EXPECT_NEAR(norm(c - p), 0.37 * h, 1e-14);
-        // Past the corner end: the corner itself.
-        const Vec3 end = m.curve_point(k, 2.0);
-        int on_side = 0;
-        for (double x : end) on_side += std::abs(x) < 1e-14 || std::abs(x - 1) < 1e-14;
-        EXPECT_EQ(on_side, 3);
     }
 }
 
@@ -340,25 +299,6 @@ TEST(SurfaceModel, SectorPatchesDoNotBlendAcrossCreases) {
             for (int a = 0; a < 3; ++a)
                 if (f.origin[a] == 0.0 || f.origin[a] == 1.0) on_plane += std::abs(s[a] - f.origin[a]) < 1e-13;
             EXPECT_GE(on_plane, 1) << "vertex " << k << " direction " << d;
-        }
-    }
-}
-
-TEST(SurfaceModel, CurveParameterInvertsCurvePointAndRebaseAgrees) {
-    const SurfaceModel m = model_of(test::open_cylinder(24, 4));
-    const double h = 2 * std::sin(std::numbers::pi / 24);
-    for (std::int32_t k = 0; k < static_cast<std::int32_t>(m.vertex_count()); ++k) {
-        if (m.kind(k) != SurfaceVertexKind::Feature) continue;
-        for (double t : {-2.3 * h, -0.7 * h, -0.1 * h, 0.0, 0.2 * h, 0.5 * h, 1.6 * h}) {
-            const Vec3 c = m.curve_point(k, t);
-            EXPECT_NEAR(m.curve_parameter(k, c), t, 1e-9 * h);
-            // Off the curve (outwards and up): the parameter of the nearest curve point.
-            const Vec3 off = c + 0.1 * h * Vec3{c[0], c[1], 1.0};
-            EXPECT_NEAR(m.curve_parameter(k, off), t, 2e-3 * h);
-            const auto [k2, t2] = m.curve_rebase(k, t);
-            EXPECT_EQ(m.kind(k2), SurfaceVertexKind::Feature);
-            EXPECT_LE(std::abs(t2), 0.5 * h * 1.0001);
-            EXPECT_LE(norm(m.curve_point(k2, t2) - c), 1e-14);
         }
     }
 }
@@ -500,9 +440,6 @@ void expect_finite_everywhere(const SurfaceModel& m) {
             const double phi = std::numbers::pi * d / 4, r = m.reach(k) + m.edge_scale(k);
             EXPECT_TRUE(finite(m.surface_point(k, r * std::cos(phi), r * std::sin(phi)))) << "vertex " << k;
             EXPECT_TRUE(finite(m.surface_normal(k, r * std::cos(phi), r * std::sin(phi)))) << "vertex " << k;
-            EXPECT_TRUE(finite(m.curve_point(k, (d - 4) * r)));
-            EXPECT_TRUE(std::isfinite(m.curve_parameter(k, f.origin + Vec3{r, -r, r})));
-            EXPECT_TRUE(finite(m.project(f.origin + Vec3{r, 0, 0}, k)));
         }
         EXPECT_EQ(m.surface_point(k, 0, 0), f.origin);
     }
@@ -632,7 +569,7 @@ TEST(SurfaceModel, ConstQueriesAreThreadSafeAndDeterministic) {
     std::vector<Vec3> serial(static_cast<std::size_t>(n)), parallel(static_cast<std::size_t>(n));
     auto work = [&](std::int32_t k) {
         const double r = 0.4 * m.reach(k);
-        const Vec3 p = m.surface_point(k, r, -0.5 * r) + m.curve_point(k, r);
+        const Vec3 p = m.surface_point(k, r, -0.5 * r) + m.surface_normal(k, r, r);
         return p + Vec3{0, 0, static_cast<double>(m.nearest_original(p, (k * 7) % n))};
     };
     for (std::int32_t k = 0; k < n; ++k) serial[static_cast<std::size_t>(k)] = work(k);
