@@ -80,6 +80,15 @@ dmo::WriteOptions write_options(const IoArgs& io) {
     return w;
 }
 
+// Writes the output and warns about each data array or kept section its format cannot carry.
+void write_output(const IoArgs& io, const dmo::Mesh& mesh, const dmo::WriteOptions& w, bool quiet = false) {
+    const dmo::Format format = dmo::parse_format(io.output_format);
+    dmo::write_mesh(io.output, mesh, format, w);
+    if (quiet) return;
+    for (const std::string& lost : dmo::data_left_out(mesh, io.output, format))
+        fmt::print(stderr, "warning: not written to {}: {}\n", io.output == "-" ? "standard output" : io.output, lost);
+}
+
 void add_output_options(CLI::App* cmd, IoArgs& io) {
     cmd->add_option("--output-format", io.output_format, "Output format (default: from the extension)");
     cmd->add_option("--msh-version", io.msh_version, "Gmsh version to write: 4.1 (default) or 2.2");
@@ -188,7 +197,7 @@ int run_optimize(const OptimizeArgs& a) {
     w.cell_quality = q_after;
     w.cell_quality_name = dmo::metric_name(o.metric);
     const auto write_start = std::chrono::steady_clock::now();
-    dmo::write_mesh(a.io.output, mesh, dmo::parse_format(a.io.output_format), w);
+    write_output(a.io, mesh, w, a.quiet);
     const auto write_end = std::chrono::steady_clock::now();
 
     // The report's measurements, after the output is safe.
@@ -325,7 +334,7 @@ int run_quality(const QualityArgs& a) {
 int run_convert(const IoArgs& io) {
     refuse_overwrite(io);
     const dmo::Mesh mesh = dmo::read_mesh(io.input, dmo::parse_format(io.format));
-    dmo::write_mesh(io.output, mesh, dmo::parse_format(io.output_format), write_options(io));
+    write_output(io, mesh, write_options(io));
     return 0;
 }
 

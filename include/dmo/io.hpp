@@ -18,6 +18,7 @@ const char* format_name(Format format);
 struct WriteOptions {
     bool binary = false;                  ///< binary variant where the format has one (PLY, STL, Gmsh, VTK)
     std::string msh_version = "4.1";      ///< Gmsh version to write: "4.1" or "2.2"
+    bool compress = true;                 ///< binary VTU: zlib-compressed arrays (when dmo has zlib)
     /// Optional per-element cell data written as a scalar array where the format
     /// supports it (VTK, VTU): one value per element of the primary type.
     std::vector<double> cell_quality;
@@ -37,5 +38,11 @@ void write_text_atomically(const std::string& path, const std::string& text);
 
 /// The format that read_mesh would pick for `path` (looking at the content for `.msh`).
 Format detect_format(const std::string& path);
+
+/// What writing `mesh` to `path` in `format` (Auto: from the extension)
+/// leaves out: one line per data array or kept section the format cannot
+/// carry, naming it and the format, e.g. "cell array 'T' (Float64, 3
+/// components): off files have no place for it". Empty when nothing is lost.
+std::vector<std::string> data_left_out(const Mesh& mesh, const std::string& path, Format format = Format::Auto);
 
 }  // namespace dmo

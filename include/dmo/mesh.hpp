@@ -5,6 +5,11 @@
 // element blocks in file order. The optimised element kind is the highest-
 // dimensional kind present; lower-dimensional elements (boundary triangles,
 // edges, points) are kept and written back and act as constraints.
+//
+// Data arrays of the file (VTK/VTU point and cell arrays, Gmsh $NodeData and
+// $ElementData) are kept in point_data and cell_data and written back where
+// the output format can carry them. Point data is NOT re-interpolated when
+// the optimiser moves vertices: each vertex keeps its values.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -24,6 +29,36 @@ int topological_dimension(ElementType type);
 /// Lower-case name ("triangle", ...).
 const char* element_type_name(ElementType type);
 
+/// The numeric type of a data array in its file. A writer of the same
+/// format writes the array back in this type (bit-identical values); Gmsh
+/// stores every value as a double and reads back Float64.
+enum class ValueType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
+
+/// True for the integer types (all but Float32 and Float64).
+bool is_integer(ValueType type);
+/// VTK XML name of the type ("Int32", "Float64", ...).
+const char* value_type_name(ValueType type);
+
+/// A named array of value tuples, `components` values per tuple, tuple by
+/// tuple. The values live in `integers` for integer types (UInt64 values
+/// above INT64_MAX keep their bits, wrapped into int64) and in `reals` for
+/// Float32/Float64 (a Float32 value is held exactly as a double); the other
+/// vector is empty.
+struct DataArray {
+    std::string name;
+    int components = 1;
+    ValueType type = ValueType::Float64;
+    std::vector<double> reals;
+    std::vector<std::int64_t> integers;
+
+    std::size_t value_count() const { return is_integer(type) ? integers.size() : reals.size(); }
+    std::size_t tuples() const { return components > 0 ? value_count() / static_cast<std::size_t>(components) : 0; }
+    /// Value i as a double (exact for floats and integers up to 2^53).
+    double value(std::size_t i) const {
+        return is_integer(type) ? static_cast<double>(integers[i]) : reals[i];
+    }
+};
+
 /// A run of elements of one type, in file order.
 struct ElementBlock {
     ElementType type = ElementType::Triangle;
@@ -41,6 +76,14 @@ struct Mesh {
     std::vector<std::int32_t> point_ref; ///< per-vertex reference; empty when none
     std::vector<std::int64_t> point_ids; ///< original vertex ids (e.g. Gmsh node tags); empty means 1..n
     std::vector<ElementBlock> blocks;    ///< element blocks in file order
+
+    /// Point data: one tuple per vertex, in vertex order. Values stay with
+    /// their vertex when it moves (no re-interpolation).
+    std::vector<DataArray> point_data;
+    /// Cell data: one tuple per element over all blocks, blocks in file order
+    /// (the cell order of a VTK file; a VTK cell split into several elements,
+    /// such as a polyline, gives each of them the cell's tuple).
+    std::vector<DataArray> cell_data;
 
     // User constraints read from files (Medit), 0-based.
     std::vector<std::int32_t> corners;            ///< vertices that must not move

@@ -3,16 +3,20 @@
 // The file is a sequence of "$Name ... $EndName" sections. Headers and the
 // ASCII sections go through the TextScanner (so errors name the line); the
 // payload of binary sections is read by BinaryCursor, whose errors name the
-// byte offset. Unknown sections are skipped up to their "$End" marker.
+// byte offset. $NodeData, $ElementData and $ElementNodeData are kept (see
+// gmsh_data.hpp); other unknown sections are skipped up to their "$End" marker.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 
 #include "io/formats.hpp"
+#include "io/data_arrays.hpp"
 #include "io/gmsh_common.hpp"
+#include "io/gmsh_data.hpp"
 #include "io/reserve_more.hpp"
 #include "io/text_scanner.hpp"
 
@@ -152,8 +156,12 @@ public:
                 else
                     binary_ ? read_elements2_binary() : read_elements2_ascii();
                 have_elements_ = true;
+            } else if (name == "NodeData" || name == "ElementData" || name == "ElementNodeData") {
+                read_data(name == "NodeData"      ? gmsh::DataKind::Node
+                          : name == "ElementData" ? gmsh::DataKind::Element
+                                                  : gmsh::DataKind::ElementNode);
             } else {
-                // $NodeData, $ElementData, $Periodic, $PartitionedEntities, $Comments, ...
+                // $Periodic, $PartitionedEntities, $Comments, ...
                 skip_section(name);
             }
         }
@@ -180,6 +188,8 @@ private:
     bool have_entities_ = false;
     Entities entities_;
     std::vector<int> block_entity_dim_;  // per block: the entity dimension from the file
+    std::vector<gmsh::DataSection> data_sections_;
+    std::unordered_map<std::int64_t, std::size_t> element_index_;  // element tag -> index over all blocks
 
     std::size_t remaining() const { return data_.size() - sc_.offset(); }
 
@@ -647,9 +657,98 @@ private:
         expect_end("Elements");
     }
 
+    // ---- $NodeData, $ElementData, $ElementNodeData ---------------------------
+
+    void read_data(gmsh::DataKind kind) {
+        gmsh::DataSection d;
+        d.kind = kind;
+        gmsh::read_data_header(sc_, d);
+        if (!binary_) {
+            gmsh::read_data_records(sc_, d, remaining());
+        } else {
+            sc_.rest_of_line();
+            BinaryCursor cur(data_, sc_.offset(), path_, swap_);
+            const auto records = static_cast<std::uint64_t>(d.ints[2]);
+            const auto k = static_cast<std::size_t>(d.components());
+            cur.need(records, 4 + 8 * k, "data records");
+            d.tags.reserve(static_cast<std::size_t>(records));
+            for (std::uint64_t r = 0; r < records; ++r) {
+                d.tags.push_back(cur.read_int("data tag"));
+                std::size_t count = k;
+                if (kind == gmsh::DataKind::ElementNode) {
+                    const std::int32_t n = cur.read_int("number of nodes per element");
+                    if (n < 1 || n > 1000) cur.fail("invalid number of nodes per element " + std::to_string(n));
+                    d.nodes.push_back(n);
+                    count = k * static_cast<std::size_t>(n);
+                }
+                cur.need(count, 8, "data values");
+                for (std::size_t i = 0; i < count; ++i) d.values.push_back(cur.read<double>("data value"));
+            }
+            advance_to(cur.pos());
+        }
+        expect_end(gmsh::data_section_name(kind));
+        data_sections_.push_back(std::move(d));
+    }
+
+    // The 0-based indices of the section's records (over the vertices, or over
+    // the elements of all blocks in order) when the section is one plain
+    // array covering each exactly once; else nothing.
+    std::optional<std::vector<std::size_t>> plain_slots(const gmsh::DataSection& d) {
+        if (d.kind == gmsh::DataKind::ElementNode || d.strings.size() != 1 || d.reals.size() > 1 ||
+            (d.reals.size() == 1 && d.reals[0] != 0.0) || d.ints.size() != 3 || d.ints[0] != 0)
+            return std::nullopt;
+        const bool nodes = d.kind == gmsh::DataKind::Node;
+        std::size_t n = mesh_.points.size();
+        if (!nodes) {
+            n = 0;
+            for (const ElementBlock& block : mesh_.blocks) n += block.size();
+            if (element_index_.empty()) {
+                std::size_t at = 0;
+                for (const ElementBlock& block : mesh_.blocks)
+                    for (std::int64_t id : block.ids) element_index_.emplace(id, at++);
+            }
+        }
+        if (d.tags.size() != n) return std::nullopt;
+        std::vector<std::size_t> slots(n);
+        std::vector<bool> seen(n, false);
+        for (std::size_t r = 0; r < n; ++r) {
+            std::size_t slot = 0;
+            if (nodes) {
+                const std::int32_t v = index_.find(d.tags[r]);
+                if (v < 0) return std::nullopt;
+                slot = static_cast<std::size_t>(v);
+            } else {
+                const auto it = element_index_.find(d.tags[r]);
+                if (it == element_index_.end()) return std::nullopt;
+                slot = it->second;
+            }
+            if (seen[slot]) return std::nullopt;
+            seen[slot] = true;
+            slots[r] = slot;
+        }
+        return slots;
+    }
+
+    void finish_data() {
+        for (const gmsh::DataSection& d : data_sections_) {
+            const auto slots = plain_slots(d);
+            if (!slots) {
+                mesh_.passthrough.emplace_back(gmsh::data_key(d.kind), gmsh::data_to_text(d));
+                continue;
+            }
+            const auto k = static_cast<std::size_t>(d.components());
+            DataArray a = data::make(d.name(), d.components(), ValueType::Float64);
+            a.reals.resize(d.values.size());
+            for (std::size_t r = 0; r < slots->size(); ++r)
+                for (std::size_t c = 0; c < k; ++c) a.reals[(*slots)[r] * k + c] = d.values[r * k + c];
+            (d.kind == gmsh::DataKind::Node ? mesh_.point_data : mesh_.cell_data).push_back(std::move(a));
+        }
+    }
+
     // ---- the end ---------------------------------------------------------------
 
     void finish() {
+        finish_data();
         mesh_.dimension = 3;  // Gmsh always stores x, y and z
         mesh_.point_ids = std::move(node_tags_);
         if (major_ == 4) {

@@ -6,16 +6,23 @@
 // makes up what MSH needs: for 2.2, elementary tags from ElementBlock::entity
 // or the block number; for 4.1, synthetic $Entities whose physical tags carry
 // the element references (MSH 4.1 has no other place for physical tags).
+// Point and cell data arrays follow as $NodeData and $ElementData.
 #include <algorithm>
 #include <limits>
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 #include "dmo/error.hpp"
 #include "io/formats.hpp"
+#include "io/data_arrays.hpp"
 #include "io/gmsh_common.hpp"
+#include "io/gmsh_data.hpp"
+#include "io/vtk_cells.hpp"
 #include "io/text_scanner.hpp"
 #include "io/text_sink.hpp"
 
@@ -278,6 +285,67 @@ Plan make_plan(const Mesh& mesh, bool v4) {
     return plan;
 }
 
+// Whether cell array `a` only repeats the element tags (a reference- or
+// entity-named array equal to them): Gmsh carries those in the elements.
+bool repeats_element_tags(const Mesh& mesh, const DataArray& a) {
+    if (!vtk::is_tag_name(a.name)) return false;
+    std::vector<std::int32_t> ref, entity;
+    for (const ElementBlock& block : mesh.blocks) {
+        if (block.ref.size() == block.size()) ref.insert(ref.end(), block.ref.begin(), block.ref.end());
+        else ref.insert(ref.end(), block.size(), 0);
+        if (block.entity.size() == block.size()) entity.insert(entity.end(), block.entity.begin(), block.entity.end());
+        else entity.insert(entity.end(), block.size(), 0);
+    }
+    return data::holds(a, ref) || data::holds(a, entity);
+}
+
+// Original tag -> written tag: the identity when the tags were kept, else
+// through the original ids.
+std::function<std::int64_t(std::int64_t)> tag_map(const std::vector<std::int64_t>& original,
+                                                 const std::vector<std::int64_t>& written, const char* what) {
+    if (original == written) return [](std::int64_t t) { return t; };
+    auto map = std::make_shared<std::unordered_map<std::int64_t, std::int64_t>>();
+    for (std::size_t i = 0; i < original.size() && i < written.size(); ++i) map->emplace(original[i], written[i]);
+    return [map, what](std::int64_t t) {
+        const auto it = map->find(t);
+        if (it == map->end())
+            throw OutputError(std::string("a kept Gmsh data section refers to ") + what + " " + std::to_string(t) +
+                              ", which the mesh does not have");
+        return it->second;
+    };
+}
+
+// Point and cell data as $NodeData / $ElementData (one plain section per
+// array, values as doubles), then the data sections kept from a Gmsh file.
+void write_data_sections(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
+    const auto same = [](std::int64_t t) { return t; };
+    for (const DataArray& a : mesh.point_data)
+        gmsh::write_data(out, gmsh::section_of(gmsh::DataKind::Node, a, plan.node_tags), binary, same);
+    std::vector<std::int64_t> element_tags, element_ids;
+    for (std::size_t b = 0; b < mesh.blocks.size(); ++b) {
+        element_tags.insert(element_tags.end(), plan.element_tags[b].begin(), plan.element_tags[b].end());
+        const ElementBlock& block = mesh.blocks[b];
+        if (block.ids.size() == block.size()) element_ids.insert(element_ids.end(), block.ids.begin(), block.ids.end());
+        else element_ids.insert(element_ids.end(), block.size(), -1);  // no original tags to match
+    }
+    for (const DataArray& a : mesh.cell_data)
+        if (!repeats_element_tags(mesh, a))
+            gmsh::write_data(out, gmsh::section_of(gmsh::DataKind::Element, a, element_tags), binary, same);
+    const auto nodes = tag_map(mesh.point_ids, plan.node_tags, "node");
+    const auto elements = tag_map(element_ids, element_tags, "element");
+    for (const gmsh::DataKind kind : {gmsh::DataKind::Node, gmsh::DataKind::Element, gmsh::DataKind::ElementNode})
+        for (const auto& [key, text] : mesh.passthrough)
+            if (key == gmsh::data_key(kind)) {
+                gmsh::DataSection d;
+                try {
+                    d = gmsh::data_from_text(kind, text);
+                } catch (const InputError& e) {
+                    throw OutputError(std::string("kept $") + gmsh::data_section_name(kind) + " is malformed: " + e.what());
+                }
+                gmsh::write_data(out, d, binary, kind == gmsh::DataKind::Node ? nodes : elements);
+            }
+}
+
 void write_header(TextSink& out, const char* version, bool binary) {
     out << "$MeshFormat\n" << version << (binary ? " 1 8\n" : " 0 8\n");
     if (binary) {
@@ -417,6 +485,7 @@ void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     }
     if (binary) out << "\n";
     out << "$EndElements\n";
+    write_data_sections(out, mesh, plan, binary);
 }
 
 void write_v2(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
@@ -474,6 +543,7 @@ void write_v2(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     }
     if (binary) out << "\n";
     out << "$EndElements\n";
+    write_data_sections(out, mesh, plan, binary);
 }
 
 }  // namespace

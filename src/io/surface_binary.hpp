@@ -12,10 +12,13 @@
 #include <string_view>
 #include <utility>
 
+#include "dmo/mesh.hpp"
+
 namespace dmo::io::surface {
 
-/// The numeric types that PLY, VTK and VTU files declare.
-enum class NumType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
+/// The numeric types that PLY, VTK and VTU files declare (the mesh model's
+/// ValueType, so a data array records the type read).
+using NumType = ValueType;
 
 std::size_t num_size(NumType type);
 bool num_is_integer(NumType type);

@@ -1,9 +1,11 @@
 // Legacy VTK (.vtk), ASCII and BINARY (big-endian): DATASET UNSTRUCTURED_GRID
 // and POLYDATA, with the cell layout of file versions up to 4.2 ("CELLS n
 // size" followed by "k i1 .. ik" records) and of version 5.x (OFFSETS and
-// CONNECTIVITY arrays). Point data and all other arrays are skipped; an
-// integer cell array named like a reference (see CellDataPick) becomes
-// block.ref. Header lines are read as lines; in BINARY files the data starts
+// CONNECTIVITY arrays). Every POINT_DATA and CELL_DATA array (SCALARS,
+// VECTORS, NORMALS, TENSORS, TEXTURE_COORDINATES, FIELD arrays, ...) is kept
+// in Mesh::point_data / cell_data with its type; an integer cell array named
+// like a reference (see CellDataPick) also becomes block.ref. User lookup
+// tables (colour maps) and dataset-level FIELD data are skipped. Header lines are read as lines; in BINARY files the data starts
 // right after the newline of its header line.
 #include <algorithm>
 #include <array>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "dmo/error.hpp"
+#include "io/data_arrays.hpp"
 #include "io/formats.hpp"
 #include "io/surface_binary.hpp"
 #include "io/surface_blocks.hpp"
@@ -215,6 +218,7 @@ private:
         if (key == "POINT_DATA" || key == "CELL_DATA") {
             in_cell_data_ = key == "CELL_DATA";
             attribute_count_ = count(1, "data count");
+            (in_cell_data_ ? cell_data_count_ : point_data_count_) = attribute_count_;
             return;
         }
         if (key == "FIELD") return read_field();
@@ -281,15 +285,46 @@ private:
         return n;
     }
 
-    // A named array in POINT_DATA or CELL_DATA: kept when it is a wanted
-    // reference array of the cells, skipped otherwise.
-    void take_or_skip(std::string_view name, std::uint64_t components, std::uint64_t tuples, NumType t) {
-        if (in_cell_data_ && components == 1 && pick_.wants(name)) {
-            if (tuples != cell_total()) fail("cell data array '" + std::string(name) + "' size does not match the cell count");
-            pick_.offer(name, read_reals(tuples, t, "cell data value"));
-        } else {
+    // A named array of POINT_DATA or CELL_DATA: kept in the type of the
+    // file; a single-component cell array named like a reference also
+    // offered as the reference. An array whose tuple count is not the
+    // section's is skipped and noted.
+    void take(std::string_view raw_name, std::uint64_t components, std::uint64_t tuples, NumType t) {
+        const std::string name = decode_name(raw_name);
+        if (components < 1 || tuples != static_cast<std::uint64_t>(attribute_count_)) {
             skip_values(components * tuples, t);
+            unread_.push_back(std::string(in_cell_data_ ? "cell" : "point") + " array '" + name + "' (" +
+                              std::to_string(tuples) + " tuples in a section of " + std::to_string(attribute_count_) + ")");
+            return;
         }
+        const std::uint64_t n = components * tuples;
+        check_fits(n, t);
+        DataArray a = data::make(name, static_cast<int>(components), t, static_cast<std::size_t>(n));
+        if (binary_) {
+            surface::ByteReader reader(data_, sc_.offset(), true, path_);
+            for (std::uint64_t i = 0; i < n; ++i) data::read_binary(a, reader);
+            sc_.seek(reader.offset(), sc_.line());
+        } else {
+            for (std::uint64_t i = 0; i < n; ++i) data::read_text(a, sc_);
+        }
+        if (in_cell_data_ && components == 1 && pick_.wants(name)) pick_.offer(name, data::as_doubles(a));
+        (in_cell_data_ ? cell_arrays_ : point_arrays_).push_back(std::move(a));
+    }
+
+    // VTK writes spaces and other special characters of names as %XX.
+    static std::string decode_name(std::string_view name) {
+        std::string out;
+        for (std::size_t i = 0; i < name.size(); ++i) {
+            int value = 0;
+            if (name[i] == '%' && i + 2 < name.size() &&
+                std::from_chars(name.data() + i + 1, name.data() + i + 3, value, 16).ptr == name.data() + i + 3) {
+                out += static_cast<char>(value);
+                i += 2;
+            } else {
+                out += name[i];
+            }
+        }
+        return out;
     }
 
     void read_attribute(const std::string& key) {
@@ -301,7 +336,7 @@ private:
             const std::int64_t components = tokens_.size() > 3 ? count(3, "component count") : 1;
             if (components < 1 || components > 4) fail("SCALARS component count must be 1 to 4");
             if (next_is("LOOKUP_TABLE")) expect_line("LOOKUP_TABLE");
-            take_or_skip(name, static_cast<std::uint64_t>(components), n, t);
+            take(name, static_cast<std::uint64_t>(components), n, t);
             return;
         }
         std::uint64_t per_tuple = 0;
@@ -325,14 +360,13 @@ private:
         } else if (key == "COLOR_SCALARS") {  // floats in ASCII, unsigned chars in BINARY
             per_tuple = static_cast<std::uint64_t>(count(2, "component count"));
             t = binary_ ? NumType::UInt8 : NumType::Float32;
-        } else if (key == "LOOKUP_TABLE") {  // a user table: RGBA per entry
-            per_tuple = 4;
-            tuples = static_cast<std::uint64_t>(count(2, "table size"));
-            t = binary_ ? NumType::UInt8 : NumType::Float32;
+        } else if (key == "LOOKUP_TABLE") {  // a user table (RGBA per entry): a colour map, not data
+            skip_values(4 * static_cast<std::uint64_t>(count(2, "table size")), binary_ ? NumType::UInt8 : NumType::Float32);
+            return;
         } else {
             fail("unknown VTK section '" + surface::excerpt(tokens_[0]) + "'");
         }
-        skip_values(per_tuple * tuples, t);
+        take(token(1, "array name"), per_tuple, tuples, t);
     }
 
     // "FIELD name k" and k arrays "name components tuples type".
@@ -346,7 +380,7 @@ private:
             const auto tuples = static_cast<std::uint64_t>(count(2, "tuple count"));
             const NumType t = type(3);
             if (attribute_count_ >= 0) {
-                take_or_skip(name, components, tuples, t);
+                take(name, components, tuples, t);
             } else {
                 skip_values(components * tuples, t);  // dataset-level field data
             }
@@ -402,12 +436,21 @@ private:
                      std::to_string(all.offsets.size() - 1) + " CELLS");
             }
         }
+        if (!point_arrays_.empty() && point_data_count_ != static_cast<std::int64_t>(points_.size()))
+            fail_file(path_, "POINT_DATA has " + std::to_string(point_data_count_) + " tuples, but there are " +
+                                 std::to_string(points_.size()) + " points");
+        if (!cell_arrays_.empty() && cell_data_count_ != static_cast<std::int64_t>(all.types.size()))
+            fail_file(path_, "CELL_DATA has " + std::to_string(cell_data_count_) + " tuples, but there are " +
+                                 std::to_string(all.types.size()) + " cells");
         if (pick_.ref.size() == all.types.size()) all.ref = std::move(pick_.ref);
         if (pick_.entity.size() == all.types.size()) all.entity = std::move(pick_.entity);
+        all.data = std::move(cell_arrays_);
         Mesh mesh;
         mesh.dimension = 3;
         mesh.points = std::move(points_);
+        mesh.point_data = std::move(point_arrays_);
         vtk::append_cells(mesh, all, mesh.points.size(), path_);
+        for (std::string& note : unread_) mesh.passthrough.emplace_back(data::kUnread, std::move(note));
         return mesh;
     }
 
@@ -422,6 +465,9 @@ private:
     bool have_points_ = false;
     bool in_cell_data_ = false;
     std::int64_t attribute_count_ = -1;  ///< tuples per array in POINT_DATA / CELL_DATA; -1 before them
+    std::int64_t point_data_count_ = -1, cell_data_count_ = -1;
+    std::vector<DataArray> point_arrays_, cell_arrays_;
+    std::vector<std::string> unread_;
     std::vector<Vec3> points_;
     vtk::CellArrays cells_;
     std::array<vtk::CellArrays, 3> poly_;  ///< POLYDATA vertices, lines, polygons
@@ -459,6 +505,83 @@ std::string vtk_name(const std::string& name) {
         if (std::isspace(static_cast<unsigned char>(c))) c = '_';  // legacy VTK names cannot contain spaces
     return out.empty() ? "quality" : out;
 }
+
+// Array names as VTK writes them: spaces, '%' and control characters as %XX.
+std::string encoded_name(const std::string& name) {
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    std::string out;
+    for (char c : name) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u <= ' ' || c == '%' || u >= 127) {
+            out += '%';
+            out += kHex[u >> 4];
+            out += kHex[u & 15];
+        } else {
+            out += c;
+        }
+    }
+    return out.empty() ? "unnamed" : out;
+}
+
+const char* legacy_type_name(ValueType type) {
+    switch (type) {
+        case ValueType::Int8: return "signed_char";
+        case ValueType::UInt8: return "unsigned_char";
+        case ValueType::Int16: return "short";
+        case ValueType::UInt16: return "unsigned_short";
+        case ValueType::Int32: return "int";
+        case ValueType::UInt32: return "unsigned_int";
+        case ValueType::Int64: return "vtktypeint64";
+        case ValueType::UInt64: return "vtktypeuint64";
+        case ValueType::Float32: return "float";
+        case ValueType::Float64: return "double";
+    }
+    return "double";
+}
+
+// "FIELD FieldData k" and the arrays, each in its type, one tuple per line.
+void write_field(TextSink& out, const std::vector<const DataArray*>& arrays, bool binary) {
+    out << "FIELD FieldData " << arrays.size() << '\n';
+    std::string buffer;
+    for (const DataArray* a : arrays) {
+        out << encoded_name(a->name) << ' ' << a->components << ' ' << a->tuples() << ' ' << legacy_type_name(a->type)
+            << '\n';
+        const std::size_t n = a->value_count();
+        for (std::size_t i = 0; i < n; ++i) {
+            buffer.clear();
+            if (binary) {
+                data::append_binary(buffer, *a, i, true);
+            } else {
+                data::append_text(buffer, *a, i);
+                buffer += (i + 1) % static_cast<std::size_t>(a->components) == 0 ? '\n' : ' ';
+            }
+            out << std::string_view(buffer);
+        }
+        if (binary) out << '\n';
+    }
+}
+
+void write_cell_data(TextSink& out, VtkWriter& w, const vtk::CellDataOut& data, std::size_t cells, bool binary) {
+    out << "CELL_DATA " << cells << '\n';
+    if (!data.ref.empty()) {
+        out << "SCALARS ref int 1\nLOOKUP_TABLE default\n";
+        for (std::int32_t r : data.ref) {
+            w.integer(r);
+            w.separator(true);
+        }
+        w.end_array();
+    }
+    if (!data.quality.empty()) {
+        out << "SCALARS " << vtk_name(data.quality_name) << " double 1\nLOOKUP_TABLE default\n";
+        for (double q : data.quality) {
+            w.real(q);
+            w.separator(true);
+        }
+        w.end_array();
+    }
+    if (!data.arrays.empty()) write_field(out, data.arrays, binary);
+}
+
 
 }  // namespace
 
@@ -505,23 +628,12 @@ void write_vtk(std::ostream& stream, const Mesh& mesh, const WriteOptions& optio
             w.separator(true);
         }
     w.end_array();
-    if (data.ref.empty() && data.quality.empty()) return;
-    out << "CELL_DATA " << cells << '\n';
-    if (!data.ref.empty()) {
-        out << "SCALARS ref int 1\nLOOKUP_TABLE default\n";
-        for (std::int32_t r : data.ref) {
-            w.integer(r);
-            w.separator(true);
-        }
-        w.end_array();
-    }
-    if (!data.quality.empty()) {
-        out << "SCALARS " << vtk_name(data.quality_name) << " double 1\nLOOKUP_TABLE default\n";
-        for (double q : data.quality) {
-            w.real(q);
-            w.separator(true);
-        }
-        w.end_array();
+    if (!data.ref.empty() || !data.quality.empty() || !data.arrays.empty()) write_cell_data(out, w, data, cells, options.binary);
+    if (!mesh.point_data.empty()) {
+        out << "POINT_DATA " << mesh.points.size() << '\n';
+        std::vector<const DataArray*> arrays;
+        for (const DataArray& a : mesh.point_data) arrays.push_back(&a);
+        write_field(out, arrays, options.binary);
     }
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "dmo/error.hpp"
+#include "io/data_arrays.hpp"
 #include "io/surface_blocks.hpp"
 #include "io/text_scanner.hpp"
 
@@ -48,6 +49,11 @@ void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, 
     for (std::size_t c = 0; c < n; ++c)
         for (ElementType kind : kinds)
             if (cells.types[c] == cell_type(kind)) ++remaining[static_cast<std::size_t>(kind)];
+    for (const DataArray& a : cells.data)
+        if (a.tuples() != n || a.value_count() != n * static_cast<std::size_t>(a.components))
+            fail_file(path, "cell data array '" + a.name + "' has " + std::to_string(a.tuples()) +
+                                " tuples, but there are " + std::to_string(n) + " cells");
+    std::vector<std::size_t> element_cell;  // the cell of each element (when there is cell data)
     std::vector<std::int32_t> nodes;
     for (std::size_t c = 0; c < n; ++c) {
         const std::int64_t begin = cells.offsets[c];
@@ -76,6 +82,7 @@ void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, 
                 if (entity) block.entity.reserve(left);
             }
             if (left > 0) --left;
+            if (!cells.data.empty()) element_cell.push_back(c);
         };
         const std::int64_t type = cells.types[c];
         switch (type) {
@@ -101,6 +108,8 @@ void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, 
             default: fail_file(path, cell_label(c) + ": unsupported VTK cell type " + std::to_string(type));
         }
     }
+    for (const DataArray& a : cells.data)
+        mesh.cell_data.push_back(element_cell.size() == n ? a : data::pick_tuples(a, element_cell));
 }
 
 namespace {
@@ -128,6 +137,10 @@ std::optional<std::vector<std::int32_t>> as_int32(const std::vector<double>& val
 }
 
 }  // namespace
+
+bool is_tag_name(std::string_view name) {
+    return rank_of(kRefNames, name) != INT_MAX || rank_of(kEntityNames, name) != INT_MAX;
+}
 
 bool CellDataPick::wants(std::string_view name) const {
     return rank_of(kRefNames, name) < ref_rank_ || rank_of(kEntityNames, name) < entity_rank_;
@@ -159,6 +172,9 @@ CellDataOut writer_cell_data(const Mesh& mesh, const WriteOptions& options) {
     const std::size_t cells = cell_count(mesh);
     bool any_ref = false;
     for (const ElementBlock& block : mesh.blocks) any_ref = any_ref || !block.ref.empty();
+    const std::string quality_name = options.cell_quality_name.empty() ? "quality" : options.cell_quality_name;
+    for (const DataArray& a : mesh.cell_data)
+        if (options.cell_quality.empty() || a.name != quality_name) out.arrays.push_back(&a);
     if (any_ref) {
         out.ref.reserve(cells);
         for (const ElementBlock& block : mesh.blocks) {
@@ -168,6 +184,13 @@ CellDataOut writer_cell_data(const Mesh& mesh, const WriteOptions& options) {
                 out.ref.insert(out.ref.end(), block.ref.begin(), block.ref.end());
             }
         }
+        // A reference-named array that holds these values is read back as the
+        // reference; a second "ref" array would only repeat it.
+        for (const DataArray* a : out.arrays)
+            if ((rank_of(kRefNames, a->name) != INT_MAX && data::holds(*a, out.ref)) || a->name == "ref") {
+                out.ref.clear();
+                break;
+            }
     }
     if (!options.cell_quality.empty()) {
         const ElementType primary = mesh.primary_type();
@@ -187,7 +210,7 @@ CellDataOut writer_cell_data(const Mesh& mesh, const WriteOptions& options) {
                 out.quality.insert(out.quality.end(), block.size(), 1.0);
             }
         }
-        out.quality_name = options.cell_quality_name.empty() ? "quality" : options.cell_quality_name;
+        out.quality_name = quality_name;
     }
     return out;
 }

@@ -26,6 +26,7 @@ struct CellArrays {
     std::vector<std::int64_t> types;
     std::vector<std::int32_t> ref;     ///< one per cell, or empty
     std::vector<std::int32_t> entity;  ///< one per cell, or empty
+    std::vector<DataArray> data;       ///< cell data arrays, one tuple per cell
 
     std::size_t count() const { return types.size(); }
 };
@@ -33,7 +34,8 @@ struct CellArrays {
 /// Appends the cells to `mesh` as element blocks (consecutive cells of one
 /// type share a block). Accepted: 1 vertex, 2 poly-vertex (a Point per node),
 /// 3 line, 4 polyline (a Line per segment), 5 triangle, 7 polygon with 3 or 4
-/// nodes, 9 quad, 10 tetra; a split cell's ref/entity go to all its pieces.
+/// nodes, 9 quad, 10 tetra; a split cell's ref/entity and data tuples go to
+/// all its pieces. The data arrays become mesh.cell_data.
 /// Any other type is an InputError "unsupported VTK cell type T". Checks the
 /// offsets and that node indices are in [0, point_count).
 void append_cells(Mesh& mesh, const CellArrays& cells, std::size_t point_count, const std::string& path);
@@ -58,9 +60,17 @@ private:
     int entity_rank_ = INT_MAX;
 };
 
+/// Names of the cell arrays read as references or entities (CellDataPick).
+bool is_tag_name(std::string_view name);
+
 /// The cell data the VTK writers emit, one value per cell in block order.
 struct CellDataOut {
-    std::vector<std::int32_t> ref;  ///< empty when no block has refs; else 0 for blocks without
+    /// The mesh's cell arrays, less one named like the quality (replaced by it).
+    std::vector<const DataArray*> arrays;
+    /// Empty when no block has refs, or when one of `arrays` named like a
+    /// reference already holds them (it is read back as the reference); else
+    /// 0 for blocks without.
+    std::vector<std::int32_t> ref;
     /// options.cell_quality spread over all cells: the value for elements of
     /// the primary type, and 1 for the other (lower-dimensional) cells, since
     /// a VTK cell array needs a value for every cell. Empty when no quality was given.

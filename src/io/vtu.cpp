@@ -2,8 +2,9 @@
 // "ascii", "binary" (inline base64) and "appended" (raw or base64
 // AppendedData), with UInt32 or UInt64 headers, either byte order, and
 // optionally vtkZLibDataCompressor blocks (meshio's default output). Several
-// <Piece>s are concatenated. Point data is ignored; an integer cell array
-// named like a reference (see vtk::CellDataPick) becomes block.ref.
+// <Piece>s are concatenated. Every PointData and CellData array is kept (in
+// Mesh::point_data / cell_data, with its type); an integer cell array named
+// like a reference (see vtk::CellDataPick) also becomes block.ref.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "dmo/error.hpp"
+#include "io/data_arrays.hpp"
 #include "io/formats.hpp"
 #include "io/reserve_more.hpp"
 #include "io/surface_binary.hpp"
@@ -49,6 +51,36 @@ std::optional<NumType> parse_type(std::string_view name) {
     return std::nullopt;
 }
 
+// The data arrays of several pieces, joined by name: a piece without an
+// array (or with another component count) gets fill tuples (0 or NaN).
+struct PieceArrays {
+    std::vector<DataArray> arrays;
+    std::size_t tuples = 0;
+
+    void add_piece(std::vector<DataArray> piece, std::size_t n) {
+        if (tuples == 0 && arrays.empty()) {
+            arrays = std::move(piece);
+            tuples = n;
+            return;
+        }
+        std::vector<bool> seen(arrays.size(), false);
+        for (const DataArray& a : piece) {
+            std::size_t i = 0;
+            while (i < arrays.size() && (seen[i] || arrays[i].name != a.name || arrays[i].components != a.components)) ++i;
+            if (i == arrays.size()) {
+                arrays.push_back(data::make(a.name, a.components, a.type));
+                data::append_fill(arrays.back(), tuples);
+                seen.push_back(false);
+            }
+            data::append_tuples(arrays[i], a);
+            seen[i] = true;
+        }
+        for (std::size_t i = 0; i < arrays.size(); ++i)
+            if (!seen[i]) data::append_fill(arrays[i], n);
+        tuples += n;
+    }
+};
+
 class VtuReader {
 public:
     VtuReader(const std::string& data, const std::string& path) : doc_(data), path_(path) {}
@@ -73,10 +105,13 @@ public:
         }
         cells.ref = merge_cell_data(refs);
         cells.entity = merge_cell_data(entities);
+        cells.data = std::move(cell_data_.arrays);
         Mesh mesh;
         mesh.dimension = 3;
         mesh.points = std::move(points_);
+        mesh.point_data = std::move(point_data_.arrays);
         vtk::append_cells(mesh, cells, mesh.points.size(), path_);
+        for (std::string& note : unread_) mesh.passthrough.emplace_back(data::kUnread, std::move(note));
         return mesh;
     }
 
@@ -212,31 +247,68 @@ private:
         return *type;
     }
 
-    // Calls `read_text(scanner)` or `read_binary(reader, type)` `count` times.
-    template <class T, class ReadText, class ReadBinary>
-    std::vector<T> read_array(const XmlElement& da, std::uint64_t count, ReadText&& read_text, ReadBinary&& read_binary) {
+    // Calls `read_text(scanner, type)` or `read_binary(reader, type)` `count` times.
+    template <class ReadText, class ReadBinary>
+    void read_each(const XmlElement& da, std::uint64_t count, ReadText&& read_text, ReadBinary&& read_binary) {
         const NumType type = array_type(da);
         const std::string* format_attr = da.attribute("format");
         const std::string format = format_attr ? *format_attr : "ascii";
-        std::vector<T> values;
         if (format == "ascii") {
             if (!surface::text_could_hold(da.content.size(), count, 1))
                 fail(da, "DataArray has fewer than the " + std::to_string(count) + " values expected");
             TextScanner sc(da.content, path_, '\0');
             sc.seek(0, vtu::line_of(doc_, da.content_offset));
-            values.reserve(static_cast<std::size_t>(count));
-            for (std::uint64_t i = 0; i < count; ++i) values.push_back(read_text(sc, type));
+            for (std::uint64_t i = 0; i < count; ++i) read_text(sc, type);
             if (!sc.at_end()) sc.fail("DataArray has more than the " + std::to_string(count) + " values expected");
-            return values;
+            return;
         }
         if (format != "binary" && format != "appended") fail(da, "unknown DataArray format '" + surface::excerpt(format) + "'");
         const std::size_t size = surface::num_size(type);
         if (count > std::numeric_limits<std::uint64_t>::max() / size) fail(da, "DataArray too large");
         const std::string bytes = payload(stream_of(da, format), count * size, da);
         surface::ByteReader reader(bytes, 0, big_endian_, path_);
+        for (std::uint64_t i = 0; i < count; ++i) read_binary(reader, type);
+    }
+
+    template <class T, class ReadText, class ReadBinary>
+    std::vector<T> read_array(const XmlElement& da, std::uint64_t count, ReadText&& read_text, ReadBinary&& read_binary) {
+        std::vector<T> values;
         values.reserve(static_cast<std::size_t>(count));
-        for (std::uint64_t i = 0; i < count; ++i) values.push_back(read_binary(reader, type));
+        read_each(
+            da, count, [&](TextScanner& sc, NumType type) { values.push_back(read_text(sc, type)); },
+            [&](surface::ByteReader& r, NumType type) { values.push_back(read_binary(r, type)); });
         return values;
+    }
+
+    // A point or cell data array of `tuples` tuples, in the type of the file.
+    DataArray read_data_array(const XmlElement& da, const std::string& name, std::uint64_t tuples) {
+        const std::int64_t components = count_attribute(da, "NumberOfComponents", 1);
+        if (components < 1) fail(da, "DataArray '" + surface::excerpt(name) + "' has no components");
+        const std::uint64_t count = tuples * static_cast<std::uint64_t>(components);
+        DataArray a = data::make(name, static_cast<int>(components), array_type(da));
+        read_each(
+            da, count, [&](TextScanner& sc, NumType) { data::read_text(a, sc); },
+            [&](surface::ByteReader& r, NumType) { data::read_binary(a, r); });
+        return a;
+    }
+
+    // The arrays of a <PointData> or <CellData> section. Arrays of a type the
+    // model cannot hold (String, Bit) are noted in mesh.passthrough ("dmo:unread").
+    std::vector<DataArray> read_data_section(const XmlElement* section, std::uint64_t tuples, const char* kind) {
+        std::vector<DataArray> arrays;
+        if (section == nullptr) return arrays;
+        for (const XmlElement& da : section->children) {
+            if (da.name != "DataArray") continue;
+            const std::string* name = da.attribute("Name");
+            const std::string label = name ? *name : std::string("unnamed");
+            const std::string* type = da.attribute("type");
+            if (type == nullptr || !parse_type(*type)) {
+                unread_.push_back(std::string(kind) + " array '" + label + "' (type " + (type ? *type : "none") + ")");
+                continue;
+            }
+            arrays.push_back(read_data_array(da, label, tuples));
+        }
+        return arrays;
     }
 
     std::vector<double> read_reals(const XmlElement& da, std::uint64_t count) {
@@ -283,6 +355,8 @@ private:
             if (points_.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
                 fail(piece, "too many points");
         }
+        point_data_.add_piece(read_data_section(piece.child("PointData"), static_cast<std::uint64_t>(n_points), "point"),
+                              static_cast<std::size_t>(n_points));
         if (n_cells == 0) return;
         const XmlElement* cell_section = piece.child("Cells");
         const XmlElement* offsets_da = named_array(cell_section, "offsets");
@@ -312,15 +386,12 @@ private:
             if (v >= n_points) fail(*connectivity_da, "point index " + std::to_string(v) + " out of range [0, " +
                                                          std::to_string(n_points) + ")");
         vtk::CellDataPick pick;
-        if (const XmlElement* data = piece.child("CellData")) {
-            for (const XmlElement& da : data->children) {
-                const std::string* name = da.attribute("Name");
-                if (da.name != "DataArray" || name == nullptr || !pick.wants(*name)) continue;
-                if (count_attribute(da, "NumberOfComponents", 1) != 1) continue;
-                pick.offer(*name, read_reals(da, static_cast<std::uint64_t>(n_cells)));
-            }
-        }
+        std::vector<DataArray> arrays =
+            read_data_section(piece.child("CellData"), static_cast<std::uint64_t>(n_cells), "cell");
+        for (const DataArray& a : arrays)
+            if (a.components == 1 && pick.wants(a.name)) pick.offer(a.name, data::as_doubles(a));
         const auto cell_count = static_cast<std::size_t>(n_cells);
+        cell_data_.add_piece(std::move(arrays), cell_count);
         refs.push_back(pick.ref.size() == cell_count ? std::move(pick.ref) : std::vector<std::int32_t>());
         entities.push_back(pick.entity.size() == cell_count ? std::move(pick.entity) : std::vector<std::int32_t>());
         piece_cells_.push_back(cell_count);
@@ -348,6 +419,8 @@ private:
     bool appended_base64_ = false;
     std::vector<Vec3> points_;
     std::vector<std::size_t> piece_cells_;
+    PieceArrays point_data_, cell_data_;
+    std::vector<std::string> unread_;
 };
 
 std::string xml_escape(const std::string& text) {
@@ -365,36 +438,83 @@ std::string xml_escape(const std::string& text) {
     return out;
 }
 
-// Writes one DataArray, as ASCII text or as inline base64 of a UInt64 byte
-// count followed by the little-endian values (one base64 block, like meshio).
+// Writes DataArrays as ASCII text, or as inline base64 binary: a UInt64 byte
+// count and the little-endian values (one base64 block, like meshio), or,
+// compressed, the zlib block header and the blocks (two base64 blocks, the
+// layout VTK reads with compressor="vtkZLibDataCompressor").
 class ArrayWriter {
 public:
-    ArrayWriter(std::ostream& out, bool binary) : out_(out), binary_(binary) {}
+    ArrayWriter(std::ostream& out, bool binary, bool compress) : out_(out), binary_(binary), compress_(compress) {}
 
     template <class T, class Each>
     void write(const char* type, const std::string& name, int components, std::size_t count, Each&& each) {
-        out_ << "<DataArray type=\"" << type << "\" Name=\"" << xml_escape(name) << '"';
-        if (components != 1) out_ << " NumberOfComponents=\"" << components << '"';
-        out_ << " format=\"" << (binary_ ? "binary" : "ascii") << "\">\n";
+        open(type, name, components);
         if (binary_) {
             std::string bytes;
-            surface::append_le(bytes, static_cast<std::uint64_t>(count * sizeof(T)));
+            bytes.reserve(count * sizeof(T));
             for (std::size_t i = 0; i < count; ++i) surface::append_le(bytes, static_cast<T>(each(i)));
-            out_ << vtu::base64_encode(bytes) << '\n';
+            put_binary(bytes);
         } else {
+            std::string text;
             for (std::size_t i = 0; i < count; ++i) {
                 const T value = static_cast<T>(each(i));
-                if constexpr (std::is_floating_point_v<T>) out_ << format_double(value);
-                else out_ << static_cast<std::int64_t>(value);
-                out_ << ((i + 1) % static_cast<std::size_t>(components) == 0 ? '\n' : ' ');
+                if constexpr (std::is_floating_point_v<T>) text += format_double(value);
+                else text += std::to_string(static_cast<std::int64_t>(value));
+                text += (i + 1) % static_cast<std::size_t>(components) == 0 ? '\n' : ' ';
             }
+            out_ << text;
         }
         out_ << "</DataArray>\n";
     }
 
+    void write(const DataArray& a) {
+        open(value_type_name(a.type), a.name, a.components);
+        std::string bytes;
+        const std::size_t n = a.value_count();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (binary_) {
+                data::append_binary(bytes, a, i, false);
+            } else {
+                data::append_text(bytes, a, i);
+                bytes += (i + 1) % static_cast<std::size_t>(a.components) == 0 ? '\n' : ' ';
+            }
+        }
+        if (binary_) put_binary(bytes);
+        else out_ << bytes;
+        out_ << "</DataArray>\n";
+    }
+
 private:
+    void open(const char* type, const std::string& name, int components) {
+        out_ << "<DataArray type=\"" << type << "\" Name=\"" << xml_escape(name) << '"';
+        if (components != 1) out_ << " NumberOfComponents=\"" << components << '"';
+        out_ << " format=\"" << (binary_ ? "binary" : "ascii") << "\">\n";
+    }
+
+    void put_binary(const std::string& bytes) {
+        if (!compress_) {
+            std::string all;
+            surface::append_le(all, static_cast<std::uint64_t>(bytes.size()));
+            out_ << vtu::base64_encode(all + bytes) << '\n';
+            return;
+        }
+        constexpr std::size_t kBlock = std::size_t{1} << 15;  // VTK's default block size
+        const std::size_t blocks = (bytes.size() + kBlock - 1) / kBlock;
+        std::string header, body;
+        surface::append_le(header, static_cast<std::uint64_t>(blocks));
+        surface::append_le(header, static_cast<std::uint64_t>(kBlock));
+        surface::append_le(header, static_cast<std::uint64_t>(blocks == 0 ? 0 : bytes.size() - (blocks - 1) * kBlock));
+        for (std::size_t b = 0; b < blocks; ++b) {
+            const std::string packed = vtu::zlib_deflate(std::string_view(bytes).substr(b * kBlock, kBlock));
+            surface::append_le(header, static_cast<std::uint64_t>(packed.size()));
+            body += packed;
+        }
+        out_ << vtu::base64_encode(header) << vtu::base64_encode(body) << '\n';
+    }
+
     std::ostream& out_;
     bool binary_;
+    bool compress_;
 };
 
 }  // namespace
@@ -409,8 +529,10 @@ Mesh read_vtu(const std::string& data, const std::string& path) {
 }
 
 // Writes one Piece with Points (Float64), Cells (Int64 connectivity and
-// offsets, UInt8 types) with every block in order, and CellData "ref" and the
-// cell quality as in write_vtk. ASCII, or inline base64 when options.binary.
+// offsets, UInt8 types) with every block in order, the point data and the
+// cell data (each array in its type; "ref" and the cell quality as in
+// write_vtk). ASCII, or inline base64 when options.binary, zlib-compressed
+// when options.compress and dmo has zlib.
 void write_vtu(std::ostream& out, const Mesh& mesh, const WriteOptions& options) {
     const vtk::CellDataOut data = vtk::writer_cell_data(mesh, options);
     std::vector<std::int64_t> connectivity, offsets;
@@ -423,21 +545,21 @@ void write_vtu(std::ostream& out, const Mesh& mesh, const WriteOptions& options)
             types.push_back(static_cast<std::uint8_t>(vtk::cell_type(block.type)));
         }
     }
-    ArrayWriter w(out, options.binary);
+    const bool compress = options.binary && options.compress && vtu::have_zlib();
+    ArrayWriter w(out, options.binary, compress);
     out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+        << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\""
+        << (compress ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n"
         << "<!-- written by dmo -->\n<UnstructuredGrid>\n"
-        << "<Piece NumberOfPoints=\"" << mesh.points.size() << "\" NumberOfCells=\"" << types.size() << "\">\n"
-        << "<Points>\n";
-    w.write<double>("Float64", "Points", 3, 3 * mesh.points.size(),
-                    [&](std::size_t i) { return mesh.points[i / 3][i % 3]; });
-    out << "</Points>\n<Cells>\n";
-    w.write<std::int64_t>("Int64", "connectivity", 1, connectivity.size(), [&](std::size_t i) { return connectivity[i]; });
-    w.write<std::int64_t>("Int64", "offsets", 1, offsets.size(), [&](std::size_t i) { return offsets[i]; });
-    w.write<std::uint8_t>("UInt8", "types", 1, types.size(), [&](std::size_t i) { return types[i]; });
-    out << "</Cells>\n";
-    if (!data.ref.empty() || !data.quality.empty()) {
+        << "<Piece NumberOfPoints=\"" << mesh.points.size() << "\" NumberOfCells=\"" << types.size() << "\">\n";
+    if (!mesh.point_data.empty()) {
+        out << "<PointData>\n";
+        for (const DataArray& a : mesh.point_data) w.write(a);
+        out << "</PointData>\n";
+    }
+    if (!data.arrays.empty() || !data.ref.empty() || !data.quality.empty()) {
         out << "<CellData>\n";
+        for (const DataArray* a : data.arrays) w.write(*a);
         if (!data.ref.empty())
             w.write<std::int32_t>("Int32", "ref", 1, data.ref.size(), [&](std::size_t i) { return data.ref[i]; });
         if (!data.quality.empty())
@@ -445,6 +567,14 @@ void write_vtu(std::ostream& out, const Mesh& mesh, const WriteOptions& options)
                             [&](std::size_t i) { return data.quality[i]; });
         out << "</CellData>\n";
     }
+    out << "<Points>\n";
+    w.write<double>("Float64", "Points", 3, 3 * mesh.points.size(),
+                    [&](std::size_t i) { return mesh.points[i / 3][i % 3]; });
+    out << "</Points>\n<Cells>\n";
+    w.write<std::int64_t>("Int64", "connectivity", 1, connectivity.size(), [&](std::size_t i) { return connectivity[i]; });
+    w.write<std::int64_t>("Int64", "offsets", 1, offsets.size(), [&](std::size_t i) { return offsets[i]; });
+    w.write<std::uint8_t>("UInt8", "types", 1, types.size(), [&](std::size_t i) { return types[i]; });
+    out << "</Cells>\n";
     out << "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 

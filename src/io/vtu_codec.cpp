@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "dmo/error.hpp"
 #include "io/text_scanner.hpp"
 
 #ifdef DMO_HAVE_ZLIB
@@ -104,6 +105,21 @@ void zlib_inflate(std::string_view compressed, char* out, std::size_t size, cons
     (void)out;
     (void)size;
     fail_file(path, "zlib-compressed VTU data needs dmo built with zlib");
+#endif
+}
+
+std::string zlib_deflate(std::string_view bytes) {
+#ifdef DMO_HAVE_ZLIB
+    uLongf size = compressBound(static_cast<uLong>(bytes.size()));
+    std::string out(static_cast<std::size_t>(size), '\0');
+    const int rc = compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(bytes.data()),
+                             static_cast<uLong>(bytes.size()), Z_BEST_SPEED);
+    if (rc != Z_OK) throw OutputError(std::string("zlib compression failed (") + zError(rc) + ")");
+    out.resize(static_cast<std::size_t>(size));
+    return out;
+#else
+    (void)bytes;
+    throw OutputError("zlib compression needs dmo built with zlib");
 #endif
 }
 

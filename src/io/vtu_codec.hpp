@@ -24,4 +24,7 @@ bool have_zlib();
 /// dmo was built without zlib.
 void zlib_inflate(std::string_view compressed, char* out, std::size_t size, const std::string& path);
 
+/// Compresses `bytes` into one zlib stream (fast level). Only called when have_zlib().
+std::string zlib_deflate(std::string_view bytes);
+
 }  // namespace dmo::io::vtu

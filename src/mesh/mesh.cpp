@@ -1,5 +1,6 @@
 #include "dmo/mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -65,6 +66,39 @@ std::size_t Mesh::count_of(ElementType type) const {
     return n;
 }
 
+bool is_integer(ValueType type) { return type != ValueType::Float32 && type != ValueType::Float64; }
+
+const char* value_type_name(ValueType type) {
+    switch (type) {
+        case ValueType::Int8: return "Int8";
+        case ValueType::UInt8: return "UInt8";
+        case ValueType::Int16: return "Int16";
+        case ValueType::UInt16: return "UInt16";
+        case ValueType::Int32: return "Int32";
+        case ValueType::UInt32: return "UInt32";
+        case ValueType::Int64: return "Int64";
+        case ValueType::UInt64: return "UInt64";
+        case ValueType::Float32: return "Float32";
+        case ValueType::Float64: return "Float64";
+    }
+    return "?";
+}
+
+namespace {
+
+void validate_arrays(const std::vector<DataArray>& arrays, std::size_t tuples, const char* kind, const std::string& source) {
+    for (const DataArray& a : arrays) {
+        const std::size_t expected = tuples * static_cast<std::size_t>(std::max(a.components, 0));
+        const std::size_t other = is_integer(a.type) ? a.reals.size() : a.integers.size();
+        if (a.components < 1 || a.value_count() != expected || other != 0)
+            throw InputError(source + ": " + kind + " array '" + a.name + "' has " + std::to_string(a.value_count()) +
+                             " values, expected " + std::to_string(expected) + " (" + std::to_string(tuples) +
+                             " tuples of " + std::to_string(a.components) + ")");
+    }
+}
+
+}  // namespace
+
 void validate(const Mesh& mesh, const std::string& source) {
     if (mesh.points.empty()) throw InputError(source + ": the mesh has no vertices");
     for (std::size_t i = 0; i < mesh.points.size(); ++i)
@@ -90,6 +124,8 @@ void validate(const Mesh& mesh, const std::string& source) {
         total += block.size();
     }
     if (total == 0) throw InputError(source + ": the mesh has no elements");
+    validate_arrays(mesh.point_data, mesh.points.size(), "point", source);
+    validate_arrays(mesh.cell_data, total, "cell", source);
     for (const auto* list : {&mesh.corners, &mesh.required_vertices})
         for (std::int32_t v : *list)
             if (v < 0 || v >= n) throw InputError(source + ": constrained vertex " + std::to_string(v + 1) + " out of range");
