@@ -1,5 +1,7 @@
 #include "io/gmsh_data.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <limits>
 
 #include "dmo/error.hpp"
@@ -17,6 +19,20 @@ const char* data_section_name(DataKind kind) {
 }
 
 std::string data_key(DataKind kind) { return std::string("gmsh:") + data_section_name(kind); }
+
+namespace {
+
+// A data value: any double, nan and inf included (data may hold them).
+double read_value(TextScanner& sc) {
+    const std::string_view t = sc.expect_token("data value");
+    double v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec == std::errc::result_out_of_range) return t[0] == '-' ? -HUGE_VAL : HUGE_VAL;
+    if (ec != std::errc() || end != t.data() + t.size()) sc.fail("invalid data value '" + std::string(t.substr(0, 40)) + "'");
+    return v;
+}
+
+}  // namespace
 
 void read_data_header(TextScanner& sc, DataSection& d) {
     constexpr std::int64_t kMax = std::numeric_limits<std::int32_t>::max();
@@ -53,7 +69,7 @@ void read_data_records(TextScanner& sc, DataSection& d, std::size_t remaining) {
             d.nodes.push_back(n);
             count = k * static_cast<std::uint64_t>(n);
         }
-        for (std::uint64_t i = 0; i < count; ++i) d.values.push_back(sc.read_double("data value"));
+        for (std::uint64_t i = 0; i < count; ++i) d.values.push_back(read_value(sc));
     }
 }
 
