@@ -20,6 +20,9 @@ if(DMO_BUILD_APPS)
     add_test(NAME io_meshio_cross_check
              COMMAND ${DMO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/io/meshio_cross_check.py $<TARGET_FILE:dmo_cli>)
     set_tests_properties(io_meshio_cross_check PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+    add_test(NAME io_data_arrays_cli
+             COMMAND ${DMO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/io/data_arrays_cli_check.py $<TARGET_FILE:dmo_cli>)
+    set_tests_properties(io_data_arrays_cli PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
   endif()
 endif()
 
