@@ -149,7 +149,39 @@ void add_elements(Mesh& mesh, const py::object& elements, const std::optional<st
     ElementBlock block = to_block(elements, type, mesh.points.size());
     if (block.type == ElementType::Tetrahedron && mesh.dimension == 2)
         throw InputError("tetrahedra need 3D points, but the mesh is 2D");
-    if (!block.nodes.empty()) mesh.blocks.push_back(std::move(block));
+    if (block.nodes.empty()) return;
+    // Cell data has a tuple per element: the new ones get 0 (integers) or NaN.
+    for (DataArray& a : mesh.cell_data) {
+        const std::size_t n = block.size() * static_cast<std::size_t>(a.components);
+        if (is_integer(a.type)) a.integers.insert(a.integers.end(), n, 0);
+        else a.reals.insert(a.reals.end(), n, std::nan(""));
+    }
+    mesh.blocks.push_back(std::move(block));
+}
+
+// Data arrays as {name: array}: (n,) or (n, components), int64 for integer
+// types (uint64 for UInt64), float64 otherwise; copies.
+py::dict data_arrays(const std::vector<DataArray>& arrays) {
+    py::dict out;
+    for (const DataArray& a : arrays) {
+        const auto k = static_cast<py::ssize_t>(a.components);
+        const auto n = static_cast<py::ssize_t>(a.tuples());
+        std::vector<py::ssize_t> shape = k == 1 ? std::vector<py::ssize_t>{n} : std::vector<py::ssize_t>{n, k};
+        if (a.type == ValueType::UInt64) {
+            py::array_t<std::uint64_t> values(shape);
+            std::copy(a.integers.begin(), a.integers.end(), values.mutable_data());
+            out[py::str(a.name)] = values;
+        } else if (is_integer(a.type)) {
+            py::array_t<std::int64_t> values(shape);
+            std::copy(a.integers.begin(), a.integers.end(), values.mutable_data());
+            out[py::str(a.name)] = values;
+        } else {
+            py::array_t<double> values(shape);
+            std::copy(a.reals.begin(), a.reals.end(), values.mutable_data());
+            out[py::str(a.name)] = values;
+        }
+    }
+    return out;
 }
 
 std::vector<std::string> element_types(const Mesh& mesh) {
@@ -191,6 +223,13 @@ of range or wrong shapes, TypeError for non-numeric arrays.)doc")
              "Appends a block of elements, e.g. boundary triangles or feature lines of a tet mesh "
              "(lower-dimensional elements are kept and act as constraints). k = 1 points, 2 lines, "
              "3 triangles; k = 4 needs `type`.")
+        .def_property_readonly("point_data", [](const Mesh& mesh) { return data_arrays(mesh.point_data); },
+                               "Point data arrays read from the file, {name: array} with one row per point "
+                               "(copies). They are written back with the mesh; moving points does not "
+                               "re-interpolate them.")
+        .def_property_readonly("cell_data", [](const Mesh& mesh) { return data_arrays(mesh.cell_data); },
+                               "Cell data arrays read from the file, {name: array} with one row per element "
+                               "over all blocks in file order (copies).")
         .def_property_readonly("primary_type", [](const Mesh& mesh) { return element_type_name(mesh.primary_type()); },
                                "The element type the optimiser works on: 'tetrahedron', 'triangle' or 'quad'.")
         .def_property_readonly("element_types", &element_types, "Element types present, in file order.")

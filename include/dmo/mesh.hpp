@@ -105,5 +105,8 @@ struct Mesh {
 /// Checks structural validity: indices in range, finite coordinates, no empty
 /// mesh. Throws InputError naming `source`, the element or vertex and the problem.
 void validate(const Mesh& mesh, const std::string& source);
+/// Checks that every data array has a tuple per vertex or element; throws
+/// InputError "mesh data: point array 'T' has ... values, expected ...".
+void validate_data(const Mesh& mesh);
 
 }  // namespace dmo

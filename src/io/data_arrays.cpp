@@ -33,6 +33,13 @@ void put_text(std::string& out, T value) {
     out.append(text, static_cast<std::size_t>(end - text));
 }
 
+// A real as an integer of another piece's integer array: truncated; 0 where
+// it has no integer value (NaN, out of range).
+std::int64_t to_integer(double v) {
+    constexpr double kLimit = 9.2e18;
+    return std::isfinite(v) && std::abs(v) < kLimit ? static_cast<std::int64_t>(v) : 0;
+}
+
 }  // namespace
 
 DataArray make(std::string name, int components, ValueType type, std::size_t values) {
@@ -128,7 +135,7 @@ void append_fill(DataArray& a, std::size_t tuples) {
 void append_tuples(DataArray& to, const DataArray& from) {
     for (std::size_t i = 0; i < from.value_count(); ++i) {
         if (is_integer(to.type))
-            to.integers.push_back(is_integer(from.type) ? from.integers[i] : static_cast<std::int64_t>(from.reals[i]));
+            to.integers.push_back(is_integer(from.type) ? from.integers[i] : to_integer(from.reals[i]));
         else
             to.reals.push_back(from.value(i));
     }

@@ -231,6 +231,11 @@ void write_text_atomically(const std::string& path, const std::string& text) {
 }
 
 void write_mesh(const std::string& path, const Mesh& mesh, Format format, const WriteOptions& options) {
+    try {
+        validate_data(mesh);
+    } catch (const InputError& e) {
+        throw OutputError(e.what());
+    }
     if (format == Format::Auto && path == "-")
         throw OptionError("standard output (-) has no extension: name the format with --output-format");
     if (format == Format::Auto) format = format_from_extension(path);

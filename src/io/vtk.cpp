@@ -588,8 +588,9 @@ void write_cell_data(TextSink& out, VtkWriter& w, const vtk::CellDataOut& data, 
 Mesh read_vtk(const std::string& data, const std::string& path) { return VtkReader(data, path).read(); }
 
 // Writes version 4.2 UNSTRUCTURED_GRID with every block as cells, in block
-// order, and CELL_DATA "ref" (int, 0 for blocks without refs) and the cell
-// quality (see vtk::CellDataOut) when present.
+// order; CELL_DATA "ref" (int, 0 for blocks without refs) and the cell
+// quality (see vtk::CellDataOut) when present, then the cell arrays as FIELD
+// arrays in their types; POINT_DATA with the point arrays likewise.
 void write_vtk(std::ostream& stream, const Mesh& mesh, const WriteOptions& options) {
     const vtk::CellDataOut data = vtk::writer_cell_data(mesh, options);
     const std::size_t cells = vtk::cell_count(mesh);

@@ -99,6 +99,13 @@ void validate_arrays(const std::vector<DataArray>& arrays, std::size_t tuples, c
 
 }  // namespace
 
+void validate_data(const Mesh& mesh) {
+    std::size_t total = 0;
+    for (const ElementBlock& block : mesh.blocks) total += block.size();
+    validate_arrays(mesh.point_data, mesh.points.size(), "point", "mesh data");
+    validate_arrays(mesh.cell_data, total, "cell", "mesh data");
+}
+
 void validate(const Mesh& mesh, const std::string& source) {
     if (mesh.points.empty()) throw InputError(source + ": the mesh has no vertices");
     for (std::size_t i = 0; i < mesh.points.size(); ++i)

@@ -354,6 +354,29 @@ class IoTest(unittest.TestCase):
             dmo.write(grid, Path(tmp) / "k.dat", format="off")
             self.assert_same(grid, dmo.read(Path(tmp) / "k.dat", format="off"), "format=off")
 
+    def test_data_arrays_are_read_and_kept(self):
+        vtu = (
+            '<VTKFile type="UnstructuredGrid"><UnstructuredGrid><Piece NumberOfPoints="3" NumberOfCells="1">'
+            '<PointData><DataArray type="Float32" Name="T" format="ascii">0.5 1.5 2.5</DataArray></PointData>'
+            '<CellData><DataArray type="Int32" Name="mat" NumberOfComponents="2" format="ascii">7 -8</DataArray>'
+            '</CellData><Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">'
+            '0 0 0 1 0 0 0 1 0</DataArray></Points><Cells><DataArray type="Int32" Name="connectivity">0 1 2'
+            '</DataArray><DataArray type="Int32" Name="offsets">3</DataArray><DataArray type="UInt8" '
+            'Name="types">5</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>')
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "in.vtu")
+            with open(path, "w") as f:
+                f.write(vtu)
+            mesh = dmo.read(path)
+            self.assertTrue(np.array_equal(mesh.point_data["T"], [0.5, 1.5, 2.5]))
+            self.assertTrue(np.array_equal(mesh.cell_data["mat"], [[7, -8]]))
+            mesh.add_elements(np.array([[0, 1]]))  # a new element gets 0 in integer cell data
+            self.assertTrue(np.array_equal(mesh.cell_data["mat"], [[7, -8], [0, 0]]))
+            dmo.write(mesh, os.path.join(tmp, "out.vtu"))
+            back = dmo.read(os.path.join(tmp, "out.vtu"))
+            self.assertTrue(np.array_equal(back.cell_data["mat"], [[7, -8], [0, 0]]))
+            self.assertTrue(np.array_equal(back.point_data["T"], [0.5, 1.5, 2.5]))
+
     def test_io_errors(self):
         grid = dmo.Mesh(*planar_grid(n=3)[:2])
         with tempfile.TemporaryDirectory() as tmp:
