@@ -339,6 +339,40 @@ TEST(DataArrays, LegacyVtkAttributesAndSplitCells) {
     EXPECT_EQ(split.cell_data[0].reals, (std::vector<double>{1.5, 2.5, 2.5}));  // triangle, then two segments
 }
 
+TEST(DataArrays, VtuPiecesAreJoinedByName) {
+    // Two pieces; the second has no "w" cell array and no point data: fill values.
+    auto piece = [](const std::string& point_data, const std::string& cell_data) {
+        return "<Piece NumberOfPoints=\"3\" NumberOfCells=\"1\">" + point_data +
+               "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\">0 0 0 1 0 0 0 1 0</DataArray></Points>"
+               "<Cells><DataArray type=\"Int32\" Name=\"connectivity\">0 1 2</DataArray><DataArray type=\"Int32\" "
+               "Name=\"offsets\">3</DataArray><DataArray type=\"UInt8\" Name=\"types\">5</DataArray></Cells>" +
+               cell_data + "</Piece>";
+    };
+    const std::string vtu =
+        "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid>" +
+        piece("<PointData><DataArray type=\"Float64\" Name=\"T\">1 2 3</DataArray></PointData>",
+              "<CellData><DataArray type=\"Int16\" Name=\"m\">-4</DataArray><DataArray type=\"Float64\" "
+              "Name=\"w\">0.5</DataArray><DataArray type=\"String\" Name=\"s\">abc</DataArray></CellData>") +
+        piece("", "<CellData><DataArray type=\"Int16\" Name=\"m\">9</DataArray></CellData>") +
+        "</UnstructuredGrid></VTKFile>";
+    test::TempDir dir;
+    test::write_file(dir.file("p.vtu"), vtu);
+    const Mesh mesh = read_mesh(dir.file("p.vtu"));
+    ASSERT_EQ(mesh.cell_data.size(), 2u);
+    EXPECT_EQ(mesh.cell_data[0].type, ValueType::Int16);
+    EXPECT_EQ(mesh.cell_data[0].integers, (std::vector<std::int64_t>{-4, 9}));
+    ASSERT_EQ(mesh.cell_data[1].reals.size(), 2u);
+    EXPECT_EQ(mesh.cell_data[1].reals[0], 0.5);
+    EXPECT_TRUE(std::isnan(mesh.cell_data[1].reals[1]));
+    ASSERT_EQ(mesh.point_data.size(), 1u);
+    EXPECT_EQ(mesh.point_data[0].reals.size(), 6u);
+    EXPECT_TRUE(std::isnan(mesh.point_data[0].reals[5]));
+    // The String array cannot be kept: every output names it.
+    const std::vector<std::string> lost = data_left_out(mesh, "out.vtu");
+    ASSERT_EQ(lost.size(), 1u);
+    EXPECT_EQ(lost[0], "cell array 's' (type String): not read (unsupported type)");
+}
+
 TEST(DataArrays, BadArraysGiveClearErrors) {
     test::TempDir dir;
     const std::string vtu =
@@ -357,6 +391,7 @@ TEST(DataArrays, BadArraysGiveClearErrors) {
     Mesh mesh = test::jittered_tet_cube(1, 0.0);
     mesh.point_data = {reals("short", ValueType::Float64, {1.0, 2.0})};
     EXPECT_THROW(validate(mesh, "m"), InputError);
+    EXPECT_THROW(write_mesh(dir.file("short.vtu"), mesh), OutputError);
 }
 
 }  // namespace
