@@ -91,7 +91,11 @@ struct Mesh {
     std::vector<std::int32_t> ridges;             ///< indices into the elements of kind Line (over all Line blocks, in order)
 
     /// Sections a format keeps verbatim for a faithful round trip, e.g.
-    /// {"gmsh:PhysicalNames", "..."}; writers of other formats ignore them.
+    /// {"gmsh:PhysicalNames", "..."}, or Gmsh data sections that are not one
+    /// plain array ("gmsh:NodeData", "gmsh:ElementData",
+    /// "gmsh:ElementNodeData": time steps, partitions, values per element
+    /// node); writers of other formats ignore them (data_left_out names the
+    /// data ones). "dmo:unread" notes an array a reader could not keep.
     std::vector<std::pair<std::string, std::string>> passthrough;
 
     /// The element type the optimiser works on: the highest-dimensional type
