@@ -246,6 +246,11 @@ Format output_format(const std::string& path, Format format) {
 }
 
 void write_mesh(const std::string& path, const Mesh& mesh, Format format, const WriteOptions& options) {
+    try {
+        validate_data(mesh);
+    } catch (const InputError& e) {
+        throw OutputError(e.what());
+    }
     format = output_format(path, format);
     if (format == Format::TetGen) {
         const std::string base = tetgen_base(path);
