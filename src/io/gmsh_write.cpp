@@ -388,20 +388,8 @@ void write_entities_binary(TextSink& out, const Entities& entities) {
         }
 }
 
-void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
-    write_header(out, "4.1", binary);
-    write_physical_names(out, mesh);
-    if (plan.write_entities) {
-        out << "$Entities\n";
-        if (binary) {
-            write_entities_binary(out, plan.entities);
-            out << "\n";
-        } else {
-            out << plan.entities_text;
-        }
-        out << "$EndEntities\n";
-    }
-
+// The $Nodes section of a 4.1 file: one block per run of nodes on one entity.
+void write_nodes_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     const auto n = static_cast<std::int64_t>(mesh.points.size());
     out << "$Nodes\n";
     std::size_t at = 0;
@@ -438,7 +426,10 @@ void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
         }
     }
     out << "$EndNodes\n";
+}
 
+// The $Elements section of a 4.1 file: one block per run of elements of one kind on one entity.
+void write_elements_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     std::vector<std::int64_t> all_tags;
     std::int64_t total = 0;
     for (const auto& tags : plan.element_tags) {
@@ -485,6 +476,24 @@ void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     }
     if (binary) out << "\n";
     out << "$EndElements\n";
+}
+
+void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
+    write_header(out, "4.1", binary);
+    write_physical_names(out, mesh);
+    if (plan.write_entities) {
+        out << "$Entities\n";
+        if (binary) {
+            write_entities_binary(out, plan.entities);
+            out << "\n";
+        } else {
+            out << plan.entities_text;
+        }
+        out << "$EndEntities\n";
+    }
+
+    write_nodes_v4(out, mesh, plan, binary);
+    write_elements_v4(out, mesh, plan, binary);
     write_data_sections(out, mesh, plan, binary);
 }
 

@@ -18,7 +18,7 @@
 #include "mesh/vec.hpp"
 #include "dmo/given_surface.hpp"
 #include "optimizer/boundary_curves.hpp"
-#include "optimizer/surface_guard.hpp"
+#include "surface/surface_guard.hpp"
 #include "surface/surface_model.hpp"
 
 namespace dmo {

@@ -12,7 +12,7 @@
 #include "mesh/topology.hpp"
 #include "optimizer/phase_clock.hpp"
 #include "optimizer/result_guard.hpp"
-#include "optimizer/surface_guard.hpp"
+#include "surface/surface_guard.hpp"
 #include "optimizer/vertex_roles.hpp"
 #include "optimizer/vertex_search.hpp"
 #include "surface/surface_model.hpp"
