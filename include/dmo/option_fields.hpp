@@ -48,6 +48,14 @@ constexpr const OptionMember* option_member(const OptionSpec& spec) {
 }
 
 namespace detail {
+// The index of spec's member in kOptionFields (its size when it has none). An
+// index, not a pointer: with UBSan, GCC does not take a comparison of a
+// pointer into a static table against null as a constant expression.
+constexpr std::size_t field_index(const OptionSpec& spec) {
+    std::size_t i = 0;
+    while (i < std::size(kOptionFields) && kOptionFields[i].name != spec.name) ++i;
+    return i;
+}
 constexpr OptionType member_type(const OptionMember& m) {
     return m.index() == 0 ? OptionType::Integer : m.index() == 1 ? OptionType::Real : OptionType::Flag;
 }
@@ -57,8 +65,8 @@ consteval bool fields_match_table() {
     for (const OptionSpec& spec : kOptions) {
         if (spec.type == OptionType::Text) continue;
         ++numbers;
-        const OptionMember* m = option_member(spec);
-        if (!m || member_type(*m) != spec.type) return false;
+        const std::size_t i = field_index(spec);
+        if (i == std::size(kOptionFields) || member_type(kOptionFields[i].member) != spec.type) return false;
     }
     return numbers == std::size(kOptionFields);
 }

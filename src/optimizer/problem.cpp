@@ -42,7 +42,7 @@ void add_estimated_surface(Problem& p, PhaseClock& clock) {
     // The guard checks sample points (vertices, edge midpoints, centroids, input vertices); points
     // between them deviate further (up to about 2.7 times where a flat triangle spans a shallow crease), so it checks against
     // part of the bound: the whole surfaces, densely measured, stay within the tolerance.
-    p.guard = std::make_unique<SurfaceGuard>(mesh.points, p.model->triangles(), kGuardBudget * tolerance,
+    p.guard = std::make_unique<SurfaceGuard>(mesh.points, p.model->triangles(), p.model->topology(), kGuardBudget * tolerance,
                                              kGuardBudget * diagonal * bounding_diagonal(mesh.points), options.threads);
     clock.lap("surface_guard");
     if (p.surface_mesh) orient_like_model(p.topology, *p.model);

@@ -82,8 +82,8 @@ std::int32_t slot_of(const Csr& csr, std::size_t row, std::int32_t item) {
 }  // namespace
 
 std::span<const std::int32_t> SurfaceModel::edge_faces(std::int32_t a, std::int32_t b) const {
-    const std::int32_t e = edge_index(edges_, a, b);
-    return e < 0 ? std::span<const std::int32_t>{} : edge_faces_.row(static_cast<std::size_t>(e));
+    const std::int32_t e = edge_index(topology_.edges, a, b);
+    return e < 0 ? std::span<const std::int32_t>{} : topology_.edge_faces.row(static_cast<std::size_t>(e));
 }
 
 std::int32_t SurfaceModel::face_edge(std::int32_t f, std::int32_t a, std::int32_t b) const {
@@ -91,57 +91,9 @@ std::int32_t SurfaceModel::face_edge(std::int32_t f, std::int32_t a, std::int32_
     for (int i = 0; i < 3; ++i) {
         const std::int32_t p = t[i], q = t[(i + 1) % 3];
         if ((p == a && q == b) || (p == b && q == a))
-            return face_edges_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
+            return topology_.face_edges[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)];
     }
     return -1;
-}
-
-void SurfaceModel::build_edges() {
-    // Face edges bucketed by their smaller vertex (a counting sort), each
-    // bucket sorted by (larger vertex, face, place in the face): the edges in
-    // vertex-pair order with their faces ascending, in linear time but for
-    // the small per-vertex sorts.
-    const std::size_t faces = triangles_.size() / 3, n = points_.size();
-    std::vector<std::int32_t> start(n + 1, 0);
-    for (std::size_t f = 0; f < faces; ++f) {
-        if (degenerate_[f]) continue;
-        const std::int32_t* t = &triangles_[3 * f];
-        for (int i = 0; i < 3; ++i) ++start[static_cast<std::size_t>(std::min(t[i], t[(i + 1) % 3])) + 1];
-    }
-    for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-    std::vector<std::uint64_t> recs(static_cast<std::size_t>(start[n]));  // (larger vertex, face * 4 + place)
-    {
-        std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t f = 0; f < faces; ++f) {
-            if (degenerate_[f]) continue;
-            const std::int32_t* t = &triangles_[3 * f];
-            for (int i = 0; i < 3; ++i) {
-                const Edge e = sorted_edge(t[i], t[(i + 1) % 3]);
-                recs[static_cast<std::size_t>(fill[static_cast<std::size_t>(e[0])]++)] =
-                    (static_cast<std::uint64_t>(static_cast<std::uint32_t>(e[1])) << 32) | (4 * static_cast<std::uint64_t>(f) + static_cast<std::uint64_t>(i));
-            }
-        }
-    }
-    edges_.clear();
-    edge_faces_ = Csr{};
-    face_edges_.assign(3 * faces, -1);
-    edge_faces_.items.reserve(recs.size());
-    for (std::size_t a = 0; a < n; ++a) {
-        const auto begin = recs.begin() + start[a], end = recs.begin() + start[a + 1];
-        std::sort(begin, end);
-        for (auto it = begin; it != end; ++it) {
-            const auto b = static_cast<std::int32_t>(*it >> 32);
-            if (it == begin || (*(it - 1) >> 32) != (*it >> 32)) {
-                if (!edges_.empty()) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
-                edges_.push_back({static_cast<std::int32_t>(a), b});
-            }
-            const std::uint64_t slot = *it & 0xffffffffu;
-            const auto face = static_cast<std::int32_t>(slot / 4);
-            edge_faces_.items.push_back(face);
-            face_edges_[3 * static_cast<std::size_t>(face) + slot % 4] = static_cast<std::int32_t>(edges_.size() - 1);
-        }
-    }
-    if (!edges_.empty()) edge_faces_.offsets.push_back(static_cast<std::int32_t>(edge_faces_.items.size()));
 }
 
 // Breadth-first propagation of orientation over manifold edges, per connected
@@ -152,7 +104,7 @@ void SurfaceModel::orient_faces() {
     std::vector<std::uint8_t> rel(faces, 0), seen(faces, 0);
     std::vector<std::int32_t> component;
     for (std::size_t seed = 0; seed < faces; ++seed) {
-        if (seen[seed] || degenerate_[seed]) continue;
+        if (seen[seed] || topology_.degenerate[seed]) continue;
         component.assign(1, static_cast<std::int32_t>(seed));
         seen[seed] = 1;
         for (std::size_t head = 0; head < component.size(); ++head) {
@@ -160,8 +112,8 @@ void SurfaceModel::orient_faces() {
             const std::int32_t* tg = &triangles_[3 * g];
             for (int i = 0; i < 3; ++i) {
                 const std::int32_t a = tg[i], b = tg[(i + 1) % 3];
-                const auto e = static_cast<std::size_t>(face_edges_[3 * g + static_cast<std::size_t>(i)]);
-                const auto ef = edge_faces_.row(e);
+                const auto e = static_cast<std::size_t>(topology_.face_edges[3 * g + static_cast<std::size_t>(i)]);
+                const auto ef = topology_.edge_faces.row(e);
                 if (ef.size() != 2) continue;
                 const auto h = static_cast<std::size_t>(ef[0] == static_cast<std::int32_t>(g) ? ef[1] : ef[0]);
                 if (seen[h]) continue;
@@ -185,11 +137,11 @@ void SurfaceModel::orient_faces() {
 }
 
 void SurfaceModel::detect_features(const SurfaceModelOptions& options, const std::vector<std::int32_t>& user_edges) {
-    const std::size_t ne = edges_.size();
+    const std::size_t ne = topology_.edges.size();
     edge_feature_.assign(ne, 0);
     edge_seam_.assign(ne, 0);
     for (std::size_t i = 0; i + 1 < user_edges.size(); i += 2) {
-        const std::int32_t e = edge_index(edges_, user_edges[i], user_edges[i + 1]);
+        const std::int32_t e = edge_index(topology_.edges, user_edges[i], user_edges[i + 1]);
         if (e < 0 || user_edges[i] == user_edges[i + 1]) {
             ++counts_.user_edges_ignored;
             continue;
@@ -201,7 +153,7 @@ void SurfaceModel::detect_features(const SurfaceModelOptions& options, const std
     // error to untangle, not a crease to keep.
     const std::vector<Vec3> unfolded = fold_aware_normals(oriented_, 3, points_);
     for (std::size_t e = 0; e < ne; ++e) {
-        const auto ef = edge_faces_.row(e);
+        const auto ef = topology_.edge_faces.row(e);
         if (ef.size() == 1) {
             ++counts_.boundary_edges;
             edge_feature_[e] = 1;
@@ -210,7 +162,7 @@ void SurfaceModel::detect_features(const SurfaceModelOptions& options, const std
             edge_feature_[e] = 1;
         } else {
             const auto f0 = static_cast<std::size_t>(ef[0]), f1 = static_cast<std::size_t>(ef[1]);
-            const std::int32_t a = edges_[e][0], b = edges_[e][1];
+            const std::int32_t a = topology_.edges[e][0], b = topology_.edges[e][1];
             if (traverses(&oriented_[3 * f0], a, b) == traverses(&oriented_[3 * f1], a, b)) {
                 edge_seam_[e] = 1;
                 edge_feature_[e] = 1;
@@ -224,7 +176,7 @@ void SurfaceModel::detect_features(const SurfaceModelOptions& options, const std
     }
     feature_edges_.clear();
     for (std::size_t e = 0; e < ne; ++e)
-        if (edge_feature_[e]) feature_edges_.insert(feature_edges_.end(), {edges_[e][0], edges_[e][1]});
+        if (edge_feature_[e]) feature_edges_.insert(feature_edges_.end(), {topology_.edges[e][0], topology_.edges[e][1]});
     counts_.feature_edges = feature_edges_.size() / 2;
 }
 
@@ -232,7 +184,7 @@ void SurfaceModel::detect_features(const SurfaceModelOptions& options, const std
 // Surface parts: faces connected through any non-feature edge.
 void SurfaceModel::build_sectors() {
     const std::size_t n = points_.size(), faces = triangles_.size() / 3;
-    slot_sector_.assign(vertex_faces_.items.size(), -1);
+    slot_sector_.assign(topology_.vertex_faces.items.size(), -1);
     sector_count_.assign(n, 0);
     // Vertices are independent and write their own slots: in parallel.
     const auto count = static_cast<std::int64_t>(n);
@@ -242,7 +194,7 @@ void SurfaceModel::build_sectors() {
 #pragma omp for schedule(static, 512)
         for (std::int64_t ki = 0; ki < count; ++ki) {
             const auto k = static_cast<std::size_t>(ki);
-            const auto row = vertex_faces_.row(k);
+            const auto row = topology_.vertex_faces.row(k);
             sets.reset(row.size());
             for (std::size_t i = 0; i < row.size(); ++i) {
                 const std::int32_t* t = &oriented_[3 * static_cast<std::size_t>(row[i])];
@@ -250,17 +202,17 @@ void SurfaceModel::build_sectors() {
                     if (t[j] == static_cast<std::int32_t>(k)) continue;
                     const auto e = static_cast<std::size_t>(face_edge(row[i], static_cast<std::int32_t>(k), t[j]));
                     if (edge_feature_[e]) continue;
-                    for (std::int32_t g : edge_faces_.row(e))
-                        if (g != row[i]) sets.unite(static_cast<std::int32_t>(i), slot_of(vertex_faces_, k, g));
+                    for (std::int32_t g : topology_.edge_faces.row(e))
+                        if (g != row[i]) sets.unite(static_cast<std::int32_t>(i), slot_of(topology_.vertex_faces, k, g));
                 }
             }
-            sector_count_[k] = sets.label_into(&slot_sector_[static_cast<std::size_t>(vertex_faces_.offsets[k])]);
+            sector_count_[k] = sets.label_into(&slot_sector_[static_cast<std::size_t>(topology_.vertex_faces.offsets[k])]);
         }
     }
     DisjointSets parts(faces);
-    for (std::size_t e = 0; e < edges_.size(); ++e) {
+    for (std::size_t e = 0; e < topology_.edges.size(); ++e) {
         if (edge_feature_[e]) continue;
-        const auto ef = edge_faces_.row(e);
+        const auto ef = topology_.edge_faces.row(e);
         parts.unite(ef[0], ef[1]);
     }
     face_part_ = parts.labels(nullptr);
@@ -280,7 +232,7 @@ void SurfaceModel::classify_vertices(const SurfaceModelOptions& options, const s
     const double cos_turn = std::cos(options.corner_angle * std::numbers::pi / 180.0);
     kind_.assign(n, SurfaceVertexKind::Corner);
     for (std::size_t k = 0; k < n; ++k) {
-        if (vertex_faces_.row(k).empty()) continue;  // isolated: fixed
+        if (topology_.vertex_faces.row(k).empty()) continue;  // isolated: fixed
         if (degree[k] == 0) {
             if (sector_count_[k] == 1) kind_[k] = SurfaceVertexKind::Smooth;  // else a non-manifold fan
             continue;
@@ -288,7 +240,7 @@ void SurfaceModel::classify_vertices(const SurfaceModelOptions& options, const s
         if (degree[k] != 2) continue;
         const std::int32_t a = ends[k][0], b = ends[k][1];
         bool same_face = false;
-        for (std::int32_t f : vertex_faces_.row(k)) {
+        for (std::int32_t f : topology_.vertex_faces.row(k)) {
             const std::int32_t* t = &oriented_[3 * static_cast<std::size_t>(f)];
             same_face = same_face || ((t[0] == a || t[1] == a || t[2] == a) && (t[0] == b || t[1] == b || t[2] == b));
         }
@@ -306,7 +258,7 @@ void SurfaceModel::classify_vertices(const SurfaceModelOptions& options, const s
     if (options.freeze_feature_faces) {
         std::vector<SurfaceVertexKind> before = kind_;
         for (std::size_t f = 0; f < triangles_.size() / 3; ++f) {
-            if (degenerate_[f]) continue;
+            if (topology_.degenerate[f]) continue;
             const std::int32_t* t = &triangles_[3 * f];
             bool all = true;
             for (int i = 0; i < 3; ++i) all = all && before[static_cast<std::size_t>(t[i])] != SurfaceVertexKind::Smooth;

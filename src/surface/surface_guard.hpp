@@ -20,6 +20,7 @@
 #include "geometry/point_triangle.hpp"
 #include "mesh/element_slot.hpp"
 #include "mesh/keep_if_new.hpp"
+#include "mesh/surface_topology.hpp"
 #include "mesh/topology.hpp"
 #include "parallel/thread_count.hpp"
 
@@ -29,13 +30,15 @@ class SurfaceGuard {
 public:
     /// `tolerance` is relative to the local edge length; `cap` is an absolute
     /// bound (long CAD triangles would otherwise allow large deviations).
-    /// `threads`: for the set-up (0 = all hardware threads); the guard is the same for any count.
-    SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, double tolerance, double cap,
-                 int threads = 0)
-        : points_(points), triangles_(std::move(triangles)), tolerance_(tolerance) {
+    /// `topology`: the adjacency of `triangles` (kept by reference: it must
+    /// outlive the guard). `threads`: for the set-up (0 = all hardware
+    /// threads); the guard is the same for any count.
+    SurfaceGuard(const std::vector<Vec3>& points, std::vector<std::int32_t> triangles, const SurfaceTopology& topology,
+                 double tolerance, double cap, int threads = 0)
+        : points_(points), triangles_(std::move(triangles)), tolerance_(tolerance),
+          faces_(topology.vertex_all_faces) {  // degenerate faces too: they bound the distance like any other
         // Small surfaces on one thread: a parallel region costs more than their work.
         const int workers = points_.size() < 2048 ? 1 : resolve_threads(threads);
-        faces_ = vertex_incidence(triangles_, 3, points_.size());  // degenerate faces too: they bound the distance like any other
         shapes_.resize(triangles_.size() / 3);
         const auto face_count = static_cast<std::int64_t>(shapes_.size());
 #pragma omp parallel for schedule(static) num_threads(workers)
@@ -292,7 +295,7 @@ private:
     std::vector<Vec3> points_;  ///< input positions (a copy: the mesh moves)
     std::vector<std::int32_t> triangles_;
     double tolerance_;
-    Csr faces_;
+    const Csr& faces_;  ///< per vertex: its faces (the shared surface topology's)
     Csr two_ring_;
     std::vector<double> limit2_;
     struct FaceShape {

@@ -67,56 +67,13 @@ SurfaceModel::SurfaceModel(std::vector<Vec3> points, std::vector<std::int32_t> t
     : points_(std::move(points)), triangles_(std::move(triangles)) {
     validate_input(points_, triangles_, user_feature_edges);
     threads_ = options.threads;
-    const std::size_t n = points_.size(), faces = triangles_.size() / 3;
-    degenerate_.assign(faces, 0);
-    for (std::size_t f = 0; f < faces; ++f) {
-        const std::int32_t* t = &triangles_[3 * f];
-        degenerate_[f] = static_cast<std::uint8_t>(t[0] == t[1] || t[1] == t[2] || t[0] == t[2]);
-        counts_.degenerate_faces += degenerate_[f];
-    }
-    // Vertex -> faces (ascending) and one-rings (ascending).
-    vertex_faces_.offsets.assign(n + 1, 0);
-    for (std::size_t f = 0; f < faces; ++f)
-        if (!degenerate_[f])
-            for (int i = 0; i < 3; ++i)
-                ++vertex_faces_.offsets[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)]) + 1];
-    for (std::size_t v = 0; v < n; ++v) vertex_faces_.offsets[v + 1] += vertex_faces_.offsets[v];
-    vertex_faces_.items.resize(static_cast<std::size_t>(vertex_faces_.offsets[n]));
-    {
-        std::vector<std::int32_t> fill(vertex_faces_.offsets.begin(), vertex_faces_.offsets.end() - 1);
-        for (std::size_t f = 0; f < faces; ++f)
-            if (!degenerate_[f])
-                for (int i = 0; i < 3; ++i)
-                    vertex_faces_.items[static_cast<std::size_t>(
-                        fill[static_cast<std::size_t>(triangles_[3 * f + static_cast<std::size_t>(i)])]++)] =
-                        static_cast<std::int32_t>(f);
-    }
-    // One-rings: the distinct corners of v's faces (keep_if_new), then sorted.
-    vertex_neighbors_.items.resize(2 * static_cast<std::size_t>(vertex_faces_.offsets[n]) + 1);  // + 1: the last write may be past the last kept
-    vertex_neighbors_.offsets.assign(n + 1, 0);
-    {
-        std::vector<std::int32_t> seen(n, -1);
-        std::size_t end = 0;
-        for (std::size_t v = 0; v < n; ++v) {
-            const auto vi = static_cast<std::int32_t>(v);
-            std::int32_t* ring = vertex_neighbors_.items.data() + end;
-            std::size_t kept = 0;
-            seen[v] = vi;
-            for (std::int32_t f : vertex_faces_.row(v))
-                for (int i = 0; i < 3; ++i)
-                    keep_if_new(triangles_[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(i)], vi, seen, ring, kept);
-            std::sort(ring, ring + kept);
-            end += kept;
-            vertex_neighbors_.offsets[v + 1] = static_cast<std::int32_t>(end);
-        }
-        vertex_neighbors_.items.resize(end);
-    }
-
-    build_edges();
+    const std::size_t faces = triangles_.size() / 3;
+    topology_ = build_surface_topology(triangles_, points_.size());
+    counts_.degenerate_faces = topology_.degenerate_faces;
     orient_faces();
     face_unit_.assign(faces, Vec3{0, 0, 0});
     for (std::size_t f = 0; f < faces; ++f) {
-        if (degenerate_[f]) continue;
+        if (topology_.degenerate[f]) continue;
         const Vec3 &a = points_[static_cast<std::size_t>(oriented_[3 * f])],
                    &b = points_[static_cast<std::size_t>(oriented_[3 * f + 1])],
                    &c = points_[static_cast<std::size_t>(oriented_[3 * f + 2])];
@@ -148,7 +105,7 @@ void SurfaceModel::finish(const SurfaceModelOptions& options, const std::vector<
     frame_slot_.assign(n, -1);
     std::int32_t others = 0;
     for (std::size_t k = 0; k < n; ++k)
-        if (kind_[k] != SurfaceVertexKind::Smooth && !vertex_faces_.row(k).empty()) frame_slot_[k] = others++;
+        if (kind_[k] != SurfaceVertexKind::Smooth && !topology_.vertex_faces.row(k).empty()) frame_slot_[k] = others++;
     other_frames_.assign(static_cast<std::size_t>(others), Frame{});
     build_feature_lines();
 
@@ -158,7 +115,7 @@ void SurfaceModel::finish(const SurfaceModelOptions& options, const std::vector<
     double total = 0;
     std::size_t count = 0;
     for (std::size_t v = 0; v < n; ++v) {
-        const auto r = vertex_neighbors_.row(v);
+        const auto r = topology_.vertex_neighbors.row(v);
         for (std::int32_t w : r) {
             const double d = norm(points_[static_cast<std::size_t>(w)] - points_[v]);
             scale_[v] += d;
@@ -220,8 +177,8 @@ struct SurfaceModel::FitScratch {
 // Frame and quadratic patch of sector s of vertex k.
 SurfaceModel::Patch SurfaceModel::fit_sector(std::size_t k, std::int32_t s, const SurfaceModelOptions& options,
                                              FitScratch& w) const {
-    const auto row = vertex_faces_.row(k);
-    const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
+    const auto row = topology_.vertex_faces.row(k);
+    const auto base = static_cast<std::size_t>(topology_.vertex_faces.offsets[k]);
     const double h = scale_[k];
     w.faces.clear();
     w.ring.clear();
@@ -236,7 +193,7 @@ SurfaceModel::Patch SurfaceModel::fit_sector(std::size_t k, std::int32_t s, cons
         // Two-ring: across the outer edge, unless that edge is a feature.
         const std::int32_t e = face_edge(f, a, b);
         if (e < 0 || edge_feature_[static_cast<std::size_t>(e)]) continue;
-        for (std::int32_t g : edge_faces_.row(static_cast<std::size_t>(e)))
+        for (std::int32_t g : topology_.edge_faces.row(static_cast<std::size_t>(e)))
             if (g != f)
                 for (int j = 0; j < 3; ++j)
                     w.ring2.push_back(oriented_[3 * static_cast<std::size_t>(g) + static_cast<std::size_t>(j)]);
@@ -284,7 +241,7 @@ void SurfaceModel::build_frames_and_patches(const SurfaceModelOptions& options) 
             const auto k = static_cast<std::size_t>(ki);
             for (std::int32_t s = 0; s < sector_count_[k]; ++s)
                 patches_[static_cast<std::size_t>(patch_begin_[k] + s)] = fit_sector(k, s, options, scratch);
-            if (frame_slot_[k] >= 0) other_frames_[static_cast<std::size_t>(frame_slot_[k])] = make_frame(points_[k], fan_normal(k, vertex_faces_.row(k)));
+            if (frame_slot_[k] >= 0) other_frames_[static_cast<std::size_t>(frame_slot_[k])] = make_frame(points_[k], fan_normal(k, topology_.vertex_faces.row(k)));
         }
     }
 }
@@ -302,8 +259,8 @@ void SurfaceModel::build_blend_sets() {
         out.offsets.clear();
         std::vector<std::int32_t> set;
         for (std::size_t k = begin; k < end; ++k) {
-            const auto row = vertex_faces_.row(k);
-            const auto base = static_cast<std::size_t>(vertex_faces_.offsets[k]);
+            const auto row = topology_.vertex_faces.row(k);
+            const auto base = static_cast<std::size_t>(topology_.vertex_faces.offsets[k]);
             for (std::int32_t s = 0; s < sector_count_[k]; ++s) {
                 const std::int32_t self = patch_begin_[k] + s;
                 set.clear();
@@ -317,9 +274,9 @@ void SurfaceModel::build_blend_sets() {
                             set.push_back(patch_begin_[j]);
                             continue;
                         }
-                        const auto rj = vertex_faces_.row(j);
+                        const auto rj = topology_.vertex_faces.row(j);
                         const auto slot = static_cast<std::size_t>(std::lower_bound(rj.begin(), rj.end(), row[i]) - rj.begin());
-                        set.push_back(patch_begin_[j] + slot_sector_[static_cast<std::size_t>(vertex_faces_.offsets[j]) + slot]);
+                        set.push_back(patch_begin_[j] + slot_sector_[static_cast<std::size_t>(topology_.vertex_faces.offsets[j]) + slot]);
                     }
                 }
                 std::sort(set.begin(), set.end());
@@ -351,11 +308,11 @@ void SurfaceModel::build_search(int threads) {
     const auto lines = static_cast<std::int32_t>(line_closed_.size());
     class_.assign(n, parts + lines);  // Corners (and isolated vertices): one class
     for (std::size_t v = 0; v < n; ++v) {
-        if (kind_[v] == SurfaceVertexKind::Smooth) class_[v] = face_part_[static_cast<std::size_t>(vertex_faces_.row(v)[0])];
+        if (kind_[v] == SurfaceVertexKind::Smooth) class_[v] = face_part_[static_cast<std::size_t>(topology_.vertex_faces.row(v)[0])];
         if (kind_[v] == SurfaceVertexKind::Feature) class_[v] = parts + line_[v];
     }
     // Vertices without faces (a tet mesh's interior) are not on the surface: in no tree.
-    const auto on_surface = [&](std::size_t v) { return !vertex_faces_.row(v).empty(); };
+    const auto on_surface = [&](std::size_t v) { return !topology_.vertex_faces.row(v).empty(); };
     std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(parts + lines + 1));
     std::vector<std::int32_t> everyone;
     for (std::size_t v = 0; v < n; ++v)
@@ -396,7 +353,7 @@ void SurfaceModel::build_search(int threads) {
 }
 
 bool SurfaceModel::is_neighbor(std::int32_t a, std::int32_t b) const {
-    const auto r = vertex_neighbors_.row(static_cast<std::size_t>(a));
+    const auto r = topology_.vertex_neighbors.row(static_cast<std::size_t>(a));
     return std::binary_search(r.begin(), r.end(), b);
 }
 
@@ -406,7 +363,7 @@ std::int32_t SurfaceModel::walk_nearest(const Vec3& x, std::int32_t start, std::
     // (distance, index) decreases strictly at every step, so the walk ends.
     for (;;) {
         std::int32_t next = cur;
-        for (std::int32_t j : vertex_neighbors_.row(static_cast<std::size_t>(cur))) {
+        for (std::int32_t j : topology_.vertex_neighbors.row(static_cast<std::size_t>(cur))) {
             if (cls >= 0 && class_[static_cast<std::size_t>(j)] != cls) continue;
             const double d = norm2(x - points_[static_cast<std::size_t>(j)]);
             if (d < best || (d == best && j < next)) best = d, next = j;
@@ -421,7 +378,7 @@ std::int32_t SurfaceModel::nearest_original(const Vec3& x, std::int32_t hint, bo
     const bool valid_hint = hint >= 0 && static_cast<std::size_t>(hint) < points_.size();
     if (!valid_hint) return all_tree_.nearest(x).index;
     // A hint without faces has no one-ring to walk and no tree holds it: it answers for itself.
-    if (vertex_faces_.row(static_cast<std::size_t>(hint)).empty()) return hint;
+    if (topology_.vertex_faces.row(static_cast<std::size_t>(hint)).empty()) return hint;
     const std::int32_t cls = same_kind ? class_[static_cast<std::size_t>(hint)] : -1;
     const auto ask_tree = [&] {
         const auto any = [](std::int32_t) { return true; };
@@ -470,8 +427,8 @@ std::int32_t SurfaceModel::patch_for_direction(std::int32_t k, double u, double 
     const auto ks = static_cast<std::size_t>(k);
     if (sector_count_[ks] == 0) return -1;
     if (sector_count_[ks] == 1 || (u == 0 && v == 0)) return patch_begin_[ks];
-    const auto row = vertex_faces_.row(ks);
-    const auto base = static_cast<std::size_t>(vertex_faces_.offsets[ks]);
+    const auto row = topology_.vertex_faces.row(ks);
+    const auto base = static_cast<std::size_t>(topology_.vertex_faces.offsets[ks]);
     const double len = std::hypot(u, v);
     std::size_t best = 0;
     double best_cos = -std::numeric_limits<double>::infinity();

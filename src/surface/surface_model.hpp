@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "dmo/mesh.hpp"
+#include "mesh/surface_topology.hpp"
 #include "mesh/topology.hpp"
 #include "surface/kd_tree.hpp"
 
@@ -181,6 +182,8 @@ public:
     /// returns itself).
     std::int32_t nearest_original(const Vec3& x, std::int32_t hint, bool same_kind = true) const;
 
+    /// The surface's adjacency (shared with the surface guard).
+    const SurfaceTopology& topology() const { return topology_; }
     /// Feature edges as vertex pairs (a < b), sorted.
     const std::vector<std::int32_t>& feature_edges() const { return feature_edges_; }
     /// The (non-degenerate) input triangles at edge (a, b); empty when it is not an edge.
@@ -202,7 +205,6 @@ private:
 
     // Construction steps (surface_model.cpp / surface_features.cpp).
     void orient_faces();
-    void build_edges();
     void detect_features(const SurfaceModelOptions& options, const std::vector<std::int32_t>& user_edges);
     void build_sectors();
     void classify_vertices(const SurfaceModelOptions& options, const std::vector<std::int32_t>& user_corners);
@@ -228,20 +230,15 @@ private:
     std::vector<std::int32_t> triangles_;   ///< as given
     std::vector<std::int32_t> oriented_;    ///< internal consistent orientation (3 per face)
     std::vector<std::uint8_t> flipped_;     ///< per face
-    std::vector<std::uint8_t> degenerate_;  ///< per face: repeated vertex, ignored
     std::vector<Vec3> face_unit_;           ///< unit normals of oriented faces (zero when zero area)
-    Csr vertex_faces_;                      ///< valid faces per vertex, ascending
-    Csr vertex_neighbors_;                  ///< one-ring per vertex, ascending
+    SurfaceTopology topology_;              ///< faces per vertex, one-rings, edges (degenerate faces left out)
 
-    // Edges: sorted vertex pairs (a < b) with their faces.
-    std::vector<std::array<std::int32_t, 2>> edges_;
-    Csr edge_faces_;
-    std::vector<std::int32_t> face_edges_;  ///< 3 per face: edge id of (t[i], t[i+1]), -1 for degenerate faces
+    // Per edge of topology_.edges:
     std::vector<std::uint8_t> edge_feature_;
     std::vector<std::uint8_t> edge_seam_;
     std::vector<std::int32_t> feature_edges_;
 
-    // Sectors: per vertex-face slot (layout of vertex_faces_), the local sector index.
+    // Sectors: per vertex-face slot (layout of topology_.vertex_faces), the local sector index.
     std::vector<std::int32_t> slot_sector_;
     std::vector<std::int32_t> sector_count_;
     std::vector<std::int32_t> face_part_;  ///< surface part (faces connected across non-feature edges)
