@@ -11,7 +11,6 @@
 #include <cstring>
 #include <limits>
 #include <new>
-#include <new>
 #include <optional>
 #include <ostream>
 #include <type_traits>
@@ -248,9 +247,12 @@ private:
         return *type;
     }
 
-    // Calls `read_text(scanner, type)` or `read_binary(reader, type)` `count` times.
-    template <class ReadText, class ReadBinary>
-    void read_each(const XmlElement& da, std::uint64_t count, ReadText&& read_text, ReadBinary&& read_binary) {
+    // Calls `read_text(scanner, type)` or `read_binary(reader, type)` `count`
+    // times; first `ready()`, once the file is known to hold `count` values
+    // (so that a caller reserving room for them reserves no more than the file holds).
+    template <class ReadText, class ReadBinary, class Ready = void (*)()>
+    void read_each(const XmlElement& da, std::uint64_t count, ReadText&& read_text, ReadBinary&& read_binary,
+                   Ready&& ready = [] {}) {
         const NumType type = array_type(da);
         const std::string* format_attr = da.attribute("format");
         const std::string format = format_attr ? *format_attr : "ascii";
@@ -259,6 +261,7 @@ private:
                 fail(da, "DataArray has fewer than the " + std::to_string(count) + " values expected");
             TextScanner sc(da.content, path_, '\0');
             sc.seek(0, vtu::line_of(doc_, da.content_offset));
+            ready();
             for (std::uint64_t i = 0; i < count; ++i) read_text(sc, type);
             if (!sc.at_end()) sc.fail("DataArray has more than the " + std::to_string(count) + " values expected");
             return;
@@ -268,22 +271,17 @@ private:
         if (count > std::numeric_limits<std::uint64_t>::max() / size) fail(da, "DataArray too large");
         const std::string bytes = payload(stream_of(da, format), count * size, da);
         surface::ByteReader reader(bytes, 0, big_endian_, path_);
+        ready();
         for (std::uint64_t i = 0; i < count; ++i) read_binary(reader, type);
     }
 
     template <class T, class ReadText, class ReadBinary>
     std::vector<T> read_array(const XmlElement& da, std::uint64_t count, ReadText&& read_text, ReadBinary&& read_binary) {
         std::vector<T> values;
-        // A claim beyond what memory could hold is the file's error (its values are checked as they are read).
-        if (count > values.max_size()) fail(da, "DataArray claims " + std::to_string(count) + " values");
-        try {
-            values.reserve(static_cast<std::size_t>(count));
-        } catch (const std::bad_alloc&) {
-            fail(da, "DataArray claims " + std::to_string(count) + " values, more than memory can hold");
-        }
         read_each(
             da, count, [&](TextScanner& sc, NumType type) { values.push_back(read_text(sc, type)); },
-            [&](surface::ByteReader& r, NumType type) { values.push_back(read_binary(r, type)); });
+            [&](surface::ByteReader& r, NumType type) { values.push_back(read_binary(r, type)); },
+            [&] { values.reserve(static_cast<std::size_t>(count)); });
         return values;
     }
 
