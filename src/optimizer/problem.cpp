@@ -35,8 +35,13 @@ void add_estimated_surface(Problem& p, PhaseClock& clock) {
     const OptimizeOptions& options = p.options;
     Mesh& mesh = p.mesh;
     const bool sliding_tets = !p.surface_mesh;
-    p.model = build_surface_model(mesh, p.topology, options);
+    FreedCreases freed;
+    p.model = build_surface_model(mesh, p.topology, options, &freed);
     clock.lap("surface_model");
+    if (freed.vertices > 0)
+        p.roles.warnings.push_back(std::to_string(freed.vertices) + " crease vertices (on " + std::to_string(freed.edges) +
+                                   " short, shallow feature edges) treated as tessellation noise and free to move; "
+                                   "--min-feature-edges 1 keeps every crease above the feature angle");
     const double tolerance = sliding_tets ? options.boundary_tolerance : options.surface_tolerance;
     const double diagonal = sliding_tets ? options.boundary_tolerance_diagonal : options.surface_tolerance_diagonal;
     // The guard checks sample points (vertices, edge midpoints, centroids, input vertices); points

@@ -1,6 +1,7 @@
 #include "optimizer/surface_roles.hpp"
 
 #include <algorithm>
+#include <set>
 #include <cmath>
 #include <array>
 #include <numbers>
@@ -170,8 +171,29 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
 
 }  // namespace
 
+namespace {
+
+// The detected feature edges (pairs) that are not final features, and their vertices on no final one.
+FreedCreases freed_by(const std::vector<std::int32_t>& detected, const std::vector<std::int32_t>& kept, std::size_t vertex_count) {
+    std::vector<std::uint8_t> on_kept(vertex_count, 0), counted(vertex_count, 0);
+    for (std::int32_t v : kept) on_kept[static_cast<std::size_t>(v)] = 1;
+    std::set<std::pair<std::int32_t, std::int32_t>> kept_edges;
+    for (std::size_t i = 0; i + 1 < kept.size(); i += 2) kept_edges.insert(std::minmax(kept[i], kept[i + 1]));
+    FreedCreases freed;
+    for (std::size_t i = 0; i + 1 < detected.size(); i += 2) {
+        if (kept_edges.count(std::minmax(detected[i], detected[i + 1]))) continue;
+        ++freed.edges;
+        for (std::int32_t v : {detected[i], detected[i + 1]})
+            if (!on_kept[static_cast<std::size_t>(v)] && !counted[static_cast<std::size_t>(v)])
+                counted[static_cast<std::size_t>(v)] = 1, ++freed.vertices;
+    }
+    return freed;
+}
+
+}  // namespace
+
 std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topology& topology,
-                                                  const OptimizeOptions& options) {
+                                                  const OptimizeOptions& options, FreedCreases* freed) {
     std::vector<std::int32_t> triangles = surface_triangles(topology);  // quads: fitted on their two triangles each
     // Stored edges (Medit Edges/Ridges, Gmsh curves) are feature lines, and so
     // are the edges where stored triangles of different references meet.
@@ -194,12 +216,14 @@ std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topolo
     // pinning them would freeze the worst elements. The surface guard keeps the
     // geometry where such a crease is then smoothed over.
     std::vector<std::int32_t> kept = significant_features(*model, user_edges, options.min_feature_edges, 2.0 * options.feature_angle);
+    const std::vector<std::int32_t> detected = model->feature_edges();
     if (kept.size() == model->feature_edges().size()) {
         model->complete(so, user_edges, corners);
     } else {
         so.feature_angle = 180.0;  // only the kept edges (and boundary/non-manifold ones) are features
         model->complete(so, kept, corners);
     }
+    if (freed) *freed = freed_by(detected, model->feature_edges(), mesh.points.size());
     return model;
 }
 

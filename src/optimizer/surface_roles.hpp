@@ -11,10 +11,17 @@
 
 namespace dmo {
 
+/// Crease vertices the feature filter freed as tessellation noise: vertices of
+/// dropped feature edges that lie on no kept one.
+struct FreedCreases {
+    std::size_t edges = 0, vertices = 0;
+};
+
 /// Builds the estimated surface of `topology` (its 2D elements, or a tet
 /// mesh's boundary facets) with the mesh's user tags as features and corners.
+/// With `freed`, also says what the feature filter freed.
 std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topology& topology,
-                                                  const OptimizeOptions& options);
+                                                  const OptimizeOptions& options, FreedCreases* freed = nullptr);
 
 /// Surface meshes: orients the internal elements like the model (consistent
 /// per component), so signed qualities see folds and not input orientation.

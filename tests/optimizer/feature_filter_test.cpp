@@ -158,6 +158,26 @@ TEST(FeatureFilter, CubeKeepsItsEdgesAndDropsASmallBump) {
     ASSERT_EQ(cube.size(), 12u * n);
     ASSERT_GT(bump.size(), cube.size()) << "the bump has no crease above the feature angle";
     EXPECT_EQ(features(*model_of(mesh).model), cube);
+    // The run says so, and how to keep them.
+    Mesh moved = mesh;
+    OptimizeOptions o;
+    o.max_iterations = 1;
+    const OptimizeReport r = optimize(moved, o).report;
+    const auto said = std::find_if(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+        return w.find("treated as tessellation noise") != std::string::npos && w.find("--min-feature-edges 1") != std::string::npos;
+    });
+    ASSERT_NE(said, r.warnings.end());
+    // The bump's crease vertices on no cube edge.
+    std::set<std::int32_t> on_cube, freed;
+    for (const auto& [a, b] : cube) on_cube.insert({a, b});
+    for (const auto& [a, b] : bump)
+        for (std::int32_t v : {a, b})
+            if (!cube.count({a, b}) && !on_cube.count(v)) freed.insert(v);
+    ASSERT_FALSE(freed.empty());
+    EXPECT_EQ(said->substr(0, said->find(' ')), std::to_string(freed.size()));
+    o.min_feature_edges = 1;
+    Mesh kept = mesh;
+    for (const std::string& w : optimize(kept, o).report.warnings) EXPECT_EQ(w.find("tessellation noise"), std::string::npos) << w;
 }
 
 // Machined: a crease line of one angle (to within 1 degree) is a feature
