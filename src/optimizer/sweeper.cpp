@@ -81,7 +81,7 @@ void Sweeper::run_with(const Evaluator& prototype, OptimizeReport& report) {
     const SweepQuality start = sweep_quality(q_, changeable_);
     double last_min = start.changeable_min, last_mean = start.mean;
     if (o.focus > 0) offset_below_ = start.changeable_valid_min + o.focus;
-    inverted_now_ = count_inverted(q_);
+    inverted_now_ = start.inverted;
     min_now_ = start.min;
     int stalled = 0;
     report.stop_reason = "iteration cap";
