@@ -319,7 +319,8 @@ int run_optimize(const OptimizeArgs& a) {
                          {"after", ids.size()},
                          {"untangled", before.inverted > ids.size() ? before.inverted - ids.size() : 0},
                          {"remaining_elements", ids}};  // file ids (Gmsh element tags, else 1-based places in the file)
-        j["geometry"] = {{"hausdorff_relative", geometry.hausdorff_relative()},
+        j["geometry"] = {{"hausdorff", geometry.hausdorff},
+                         {"hausdorff_relative", geometry.hausdorff_relative()},
                          {"mean_distance_relative", geometry.mean_relative()},
                          {"max_vertex_move_relative", geometry.diagonal > 0 ? geometry.max_vertex_move / geometry.diagonal : 0.0},
                          {"bounding_box_diagonal", geometry.diagonal}};

@@ -74,8 +74,11 @@ struct OptimizeOptions {
     /// tolerance (the surface guard still bounds the distance both ways), when
     /// its quality is then still below the focus band (the current minimum +
     /// `focus`; every vertex when focus <= 0): the offset is for the worst tets.
-    /// false: boundary vertices stay on the estimated surface (flat faces stay flat).
+    /// false (default): boundary vertices stay on the estimated surface (flat faces stay flat).
     bool boundary_offset = option_default<bool>("boundary_offset");
+    /// Absolute bound (mesh units) on the two-sided distance between the input
+    /// and output surfaces the guard measures, beside the relative bounds; 0 = none.
+    double hausdorff = option_default<double>("hausdorff");
     /// Degrees: an edge whose two face normals (planar: boundary segments) differ
     /// by more is a feature edge; a feature line turning by more makes a corner.
     double feature_angle = option_default<double>("feature_angle");

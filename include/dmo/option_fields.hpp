@@ -33,6 +33,7 @@ inline constexpr OptionField kOptionFields[] = {
     {"boundary_offset", &OptimizeOptions::boundary_offset},
     {"boundary_tolerance", &OptimizeOptions::boundary_tolerance},
     {"boundary_tolerance_diagonal", &OptimizeOptions::boundary_tolerance_diagonal},
+    {"hausdorff", &OptimizeOptions::hausdorff},
     {"min_feature_edges", &OptimizeOptions::min_feature_edges},
     {"threads", &OptimizeOptions::threads},
     {"initial_scale", &OptimizeOptions::initial_scale},

@@ -77,18 +77,25 @@ inline constexpr std::array kOptions{
     OptionSpec{.name = "surface_tolerance_diagonal", .key = "surface_tolerance_diagonal",
                .flag = "--surface-tolerance-diagonal", .type = OptionType::Real, .value = 1.5e-3, .lo = 1e-15, .hi = 1e3,
                .help = "... and at most this fraction of the bounding-box diagonal"},
-    OptionSpec{.name = "boundary_offset", .key = "boundary_offset", .flag = "--no-boundary-offset", .type = OptionType::Flag,
-               .value = 1,
-               .help = "Tet boundaries: after their search on the estimated surface, boundary vertices are also searched "
-                       "along its normal within the boundary tolerance; false keeps flat faces exactly flat",
-               .flag_help = "Tet boundaries: keep boundary vertices on the estimated surface (by default they may also "
-                            "move along its normal within the boundary tolerance)"},
+    OptionSpec{.name = "boundary_offset", .key = "boundary_offset", .flag = "--boundary-offset", .type = OptionType::Flag,
+               .value = 0,
+               .help = "Tet boundaries: after their search on the estimated surface, the worst boundary vertices are also "
+                       "searched along its normal within the boundary tolerance (trades distance to the input surface for "
+                       "quality); false keeps boundary vertices on the estimated surface and flat faces exactly flat",
+               .flag_help = "Tet boundaries: let the worst boundary vertices also move along the surface normal, within the "
+                            "boundary tolerance (by default they stay on the estimated surface and flat faces stay exactly "
+                            "flat)"},
     OptionSpec{.name = "boundary_tolerance", .key = "boundary_tolerance", .flag = "--boundary-tolerance",
                .type = OptionType::Real, .value = 0.6, .lo = 1e-12, .hi = 1e3,
                .help = "The same for the boundary surface of tet meshes with --boundary slide"},
     OptionSpec{.name = "boundary_tolerance_diagonal", .key = "boundary_tolerance_diagonal",
                .flag = "--boundary-tolerance-diagonal", .type = OptionType::Real, .value = 3e-3, .lo = 1e-15, .hi = 1e3,
                .help = "... and its bound as a fraction of the bounding-box diagonal"},
+    OptionSpec{.name = "hausdorff", .key = "hausdorff", .flag = "--hausdorff", .type = OptionType::Real, .value = 0,
+               .lo = 0, .hi = 1e300,
+               .help = "Absolute bound, in mesh units, on the distance between the input and the output surface (or tet "
+                       "boundary and material interfaces), both ways, beside the relative bounds",
+               .default_note = ": only the relative bounds"},
     OptionSpec{.name = "min_feature_edges", .key = "min_feature_edges", .flag = "--min-feature-edges",
                .type = OptionType::Integer, .value = 40, .lo = 0, .hi = 1e9,
                .help = "Detected shallow feature groups with fewer edges are noise, not features"},

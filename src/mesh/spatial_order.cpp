@@ -4,6 +4,8 @@
 #include <numeric>
 #include <utility>
 
+#include "mesh/internal_surfaces.hpp"
+
 namespace dmo {
 namespace {
 
@@ -63,12 +65,24 @@ Mesh renumbered(const Mesh& mesh, const std::vector<std::int32_t>& order, std::v
     // The optimised elements (all kinds of the highest dimension) are sorted.
     const int dimension = topological_dimension(mesh.primary_type());
     out.blocks.reserve(mesh.blocks.size());
+    // Material arrays follow their elements (they tell the regions apart); other cell data is not needed.
+    std::vector<const DataArray*> materials;
+    std::size_t element_total = 0;
+    for (const ElementBlock& b : mesh.blocks) element_total += b.size();
+    for (const DataArray& a : mesh.cell_data)
+        if (names_material(a.name) && a.components == 1 && a.tuples() == element_total) materials.push_back(&a);
+    std::vector<std::size_t> old_element;  // per element of out, over all blocks: its index in mesh
+    if (!materials.empty()) old_element.reserve(element_total);
+    std::size_t old_begin = 0;
     for (const ElementBlock& b : mesh.blocks) {
         ElementBlock nb;
         nb.type = b.type;
         nb.nodes = remap(b.nodes);
         if (topological_dimension(b.type) != dimension || dimension < 2) {
             nb.ref = b.ref, nb.entity = b.entity;
+            if (!materials.empty())
+                for (std::size_t e = 0; e < b.size(); ++e) old_element.push_back(old_begin + e);
+            old_begin += b.size();
             out.blocks.push_back(std::move(nb));
             continue;
         }
@@ -98,8 +112,20 @@ Mesh renumbered(const Mesh& mesh, const std::vector<std::int32_t>& order, std::v
         }
         if (element_order)
             for (std::size_t i = 0; i < m; ++i) element_order->push_back(static_cast<std::int32_t>(primary_before + by_key[i]));
+        if (!materials.empty())
+            for (std::size_t i = 0; i < m; ++i) old_element.push_back(old_begin + by_key[i]);
         primary_before += m;
+        old_begin += m;
         out.blocks.push_back(std::move(sorted));
+    }
+    for (const DataArray* a : materials) {
+        DataArray& moved = out.cell_data.emplace_back();
+        moved.name = a->name, moved.type = a->type, moved.components = 1;
+        const bool integers = is_integer(a->type);
+        for (std::size_t e : old_element) {
+            if (integers) moved.integers.push_back(a->integers[e]);
+            else moved.reals.push_back(a->reals[e]);
+        }
     }
     return out;
 }

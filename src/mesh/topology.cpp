@@ -329,4 +329,14 @@ std::vector<std::int32_t> surface_triangles(const Topology& topology) {
     return triangles;
 }
 
+std::vector<std::int32_t> model_triangles(const Topology& topology) {
+    std::vector<std::int32_t> triangles = surface_triangles(topology);
+    for (std::size_t i = 0; i < topology.internal_count(); ++i) {
+        const std::span<const std::int32_t> q = topology.internal_facet(i);
+        if (q.size() == 3) triangles.insert(triangles.end(), q.begin(), q.end());
+        else if (q.size() == 4) triangles.insert(triangles.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+    }
+    return triangles;
+}
+
 }  // namespace dmo

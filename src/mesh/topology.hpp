@@ -67,6 +67,12 @@ struct Topology {
     std::vector<std::uint8_t> on_boundary;   ///< per vertex: lies on a boundary facet
     std::vector<std::uint8_t> non_manifold;  ///< per vertex: on a facet shared by > 2 elements (or a bow-tie)
     std::size_t non_manifold_facets = 0;
+    /// Internal surfaces of volume meshes (add_internal_surfaces in
+    /// internal_surfaces.hpp: material interfaces, stored interior faces),
+    /// laid out like the boundary facets; on_internal per vertex, empty when none.
+    std::vector<std::int32_t> internal_facets;
+    std::vector<std::int32_t> internal_offsets{0};
+    std::vector<std::uint8_t> on_internal;
 
     bool mixed() const { return nodes == 0; }
     ElementSpan view() const { return {elements, offsets, nodes}; }
@@ -81,6 +87,12 @@ struct Topology {
     std::span<const std::int32_t> facet(std::size_t f) const {
         return {boundary_facets.data() + facet_offsets[f], static_cast<std::size_t>(facet_offsets[f + 1] - facet_offsets[f])};
     }
+    std::size_t internal_count() const { return internal_offsets.size() - 1; }
+    std::span<const std::int32_t> internal_facet(std::size_t f) const {
+        return {internal_facets.data() + internal_offsets[f], static_cast<std::size_t>(internal_offsets[f + 1] - internal_offsets[f])};
+    }
+    /// On the boundary or on an internal surface.
+    bool on_model_surface(std::size_t v) const { return on_boundary[v] || (!on_internal.empty() && on_internal[v]); }
     bool has(ElementType t) const { return (kinds >> static_cast<int>(t)) & 1u; }
     /// True when every element is of kind `t`.
     bool only(ElementType t) const { return kinds == (1u << static_cast<int>(t)); }
@@ -100,5 +112,8 @@ Csr vertex_incidence(const std::vector<std::int32_t>& elements, int nodes, std::
 /// The surface as triangles: the boundary facets of volume elements, the
 /// triangles of a surface mesh; each quad as the triangles (0 1 2) and (0 2 3).
 std::vector<std::int32_t> surface_triangles(const Topology& topology);
+/// The surface the optimiser keeps vertices on: surface_triangles() followed
+/// by the internal surfaces' facets as triangles (quads split the same way).
+std::vector<std::int32_t> model_triangles(const Topology& topology);
 
 }  // namespace dmo

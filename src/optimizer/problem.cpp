@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dmo/error.hpp"
+#include "mesh/internal_surfaces.hpp"
 #include "mesh/mesh_utils.hpp"
 #include "mesh/surface_orientation.hpp"
 #include "mesh/vec.hpp"
@@ -45,12 +46,15 @@ void add_estimated_surface(Problem& p, PhaseClock& clock) {
     // The guard checks sample points (vertices, edge midpoints, centroids, input vertices); points
     // between them deviate further (up to about 2.7 times where a flat triangle spans a shallow crease), so it checks against
     // part of the bound: the whole surfaces, densely measured, stay within the tolerance.
+    double absolute = diagonal * bounding_diagonal(mesh.points);
+    if (options.hausdorff > 0) absolute = std::min(absolute, options.hausdorff);
     p.guard = std::make_unique<SurfaceGuard>(mesh.points, p.model->triangles(), p.model->topology(), kGuardBudget * tolerance,
-                                             kGuardBudget * diagonal * bounding_diagonal(mesh.points), options.threads);
+                                             kGuardBudget * absolute, options.threads);
     clock.lap("surface_guard");
     if (p.surface_mesh) orient_like_model(p.topology, *p.model);
     assign_surface_roles(p.topology, *p.model, options.boundary == BoundaryMode::Fixed, p.roles);
     attach_feature_polylines(mesh, *p.model, p.roles);
+    p.flat = find_flat_vertices(*p.model, p.roles);
     p.nearest.resize(mesh.points.size());
     std::iota(p.nearest.begin(), p.nearest.end(), 0);
     if (p.model->counts().reoriented_faces > 0)
@@ -104,7 +108,9 @@ Problem build_problem(Mesh& mesh, const OptimizeOptions& options, const std::vec
                       PhaseClock& clock) {
     Problem p{mesh, options, detect_frame(mesh)};
     check_mesh(p.frame, options);
+    std::vector<std::int32_t> regions = element_regions(mesh, p.frame);  // before the elements are taken
     p.topology = build_topology(take_oriented_elements(mesh, p.frame), mesh.points.size());
+    add_internal_surfaces(p.topology, mesh, regions);
     p.surface_triangles = dmo::surface_triangles(p.topology);
     for (std::int32_t& v : p.surface_triangles) v = input_vertex[static_cast<std::size_t>(v)];
     clock.lap("topology");
@@ -112,7 +118,8 @@ Problem build_problem(Mesh& mesh, const OptimizeOptions& options, const std::vec
     clock.lap("roles");
     p.surface_mesh = !p.frame.volume() && !p.frame.planar;
     const bool sliding_tets = p.frame.volume() && options.boundary == BoundaryMode::Slide;
-    if ((p.surface_mesh && !options.surface) || sliding_tets) add_estimated_surface(p, clock);
+    // Material interfaces and embedded surfaces are estimated surfaces too, also with fixed boundaries.
+    if ((p.surface_mesh && !options.surface) || sliding_tets || p.topology.internal_count() > 0) add_estimated_surface(p, clock);
     // Folded-over elements are measured against their neighbours' orientation: inverted, to be untangled.
     if (p.surface_mesh) p.element_normal = fold_aware_normals(p.topology.view(), mesh.points);
     p.axes2 = plane_axes(p.frame.normal);

@@ -10,6 +10,7 @@
 #include "dmo/optimize.hpp"
 #include "dmo/quality.hpp"
 #include "mesh/topology.hpp"
+#include "optimizer/flat_faces.hpp"
 #include "optimizer/phase_clock.hpp"
 #include "optimizer/result_guard.hpp"
 #include "surface/surface_guard.hpp"
@@ -41,6 +42,7 @@ struct Problem {
     std::unique_ptr<SurfaceModel> model;  ///< estimated surface (surface meshes, sliding tet boundaries)
     std::vector<std::int32_t> nearest;    ///< per vertex: its nearest original vertex on the model
     std::unique_ptr<SurfaceGuard> guard;  ///< keeps sliding vertices near the input surface
+    FlatVertices flat;                    ///< surface vertices on flat faces: they move in the plane
     /// Surface meshes: each element's input normal (in the internal orientation);
     /// orientation (folding) is judged against it, not against a vertex normal
     /// that averages across a crease.

@@ -95,8 +95,12 @@ Dihedral dihedral_angle(const SurfaceModel& model, std::int32_t a, std::int32_t 
 
 // Feature edges of connected feature groups that are significant; plus every
 // user edge. See the rules below.
-std::vector<std::int32_t> significant_features(const SurfaceModel& model, const std::vector<std::int32_t>& user_edges,
-                                               int min_edges, double strong_angle) {
+struct SignificantFeatures {
+    std::vector<std::int32_t> edges;    ///< kept feature edges (pairs)
+    std::vector<std::int32_t> corners;  ///< vertices of a CAD-like model that stay corners whatever their creases
+};
+SignificantFeatures significant_features(const SurfaceModel& model, const std::vector<std::int32_t>& user_edges,
+                                         int min_edges, double strong_angle, double corner_angle) {
     const std::vector<std::int32_t>& edges = model.feature_edges();
     // Union-find over the feature vertices (arrays over all vertices: no maps).
     std::vector<std::int32_t> parent(model.vertex_count(), -1);
@@ -130,6 +134,7 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
     // Per feature vertex: how many feature edges, and the angles of the first two.
     std::vector<std::uint8_t> incident(model.vertex_count(), 0);
     std::vector<std::array<double, 2>> incident_angle(model.vertex_count());
+    std::vector<std::array<std::int32_t, 2>> incident_end(model.vertex_count());
     for (std::size_t i = 0; i + 1 < edges.size(); i += 2) {
         Group& g = group(edges[i]);
         ++g.edges;
@@ -138,7 +143,10 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
         g.lo = std::min(g.lo, d.angle), g.hi = std::max(g.hi, d.angle);
         for (const std::int32_t end : {edges[i], edges[i + 1]}) {
             std::uint8_t& count = incident[static_cast<std::size_t>(end)];
-            if (count < 2) incident_angle[static_cast<std::size_t>(end)][count] = d.angle;
+            if (count < 2) {
+                incident_angle[static_cast<std::size_t>(end)][count] = d.angle;
+                incident_end[static_cast<std::size_t>(end)][count] = end == edges[i] ? edges[i + 1] : edges[i];
+            }
             count = static_cast<std::uint8_t>(std::min(count + 1, 3));
         }
     }
@@ -167,17 +175,36 @@ std::vector<std::int32_t> significant_features(const SurfaceModel& model, const 
             kept.insert(kept.end(), {edges[i], edges[i + 1]});
     }
     kept.insert(kept.end(), user_edges.begin(), user_edges.end());
-    return kept;
+    // A CAD-like model's corners stay, even where their creases are judged noise:
+    // where three or more creases meet, or where a crease turns sharply.
+    std::vector<std::int32_t> corners;
+    if (cad) {
+        const double cos_turn = std::cos(corner_angle * std::numbers::pi / 180.0);
+        const auto& x = model.points();
+        for (std::size_t v = 0; v < incident.size(); ++v) {
+            bool corner = incident[v] >= 3;
+            if (incident[v] == 2) {
+                const Vec3 in = x[v] - x[static_cast<std::size_t>(incident_end[v][0])],
+                           out = x[static_cast<std::size_t>(incident_end[v][1])] - x[v];
+                corner = dot(in, out) < cos_turn * norm(in) * norm(out);
+            }
+            if (corner) corners.push_back(static_cast<std::int32_t>(v));
+        }
+    }
+    return {std::move(kept), std::move(corners)};
 }
 
 }  // namespace
 
 namespace {
 
-// The detected feature edges (pairs) that are not final features, and their vertices on no final one.
-FreedCreases freed_by(const std::vector<std::int32_t>& detected, const std::vector<std::int32_t>& kept, std::size_t vertex_count) {
+// The detected feature edges (pairs) that are not final features, and their vertices on no final one and not corners.
+FreedCreases freed_by(const std::vector<std::int32_t>& detected, const SurfaceModel& model) {
+    const std::vector<std::int32_t>& kept = model.feature_edges();
+    const std::size_t vertex_count = model.vertex_count();
     std::vector<std::uint8_t> on_kept(vertex_count, 0), counted(vertex_count, 0);
     for (std::int32_t v : kept) on_kept[static_cast<std::size_t>(v)] = 1;
+    for (std::size_t v = 0; v < vertex_count; ++v) on_kept[v] |= model.kind(static_cast<std::int32_t>(v)) == SurfaceVertexKind::Corner;
     std::set<std::pair<std::int32_t, std::int32_t>> kept_edges;
     for (std::size_t i = 0; i + 1 < kept.size(); i += 2) kept_edges.insert(std::minmax(kept[i], kept[i + 1]));
     FreedCreases freed;
@@ -195,7 +222,7 @@ FreedCreases freed_by(const std::vector<std::int32_t>& detected, const std::vect
 
 std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topology& topology,
                                                   const OptimizeOptions& options, FreedCreases* freed) {
-    std::vector<std::int32_t> triangles = surface_triangles(topology);  // quads: fitted on their two triangles each
+    std::vector<std::int32_t> triangles = model_triangles(topology);  // quads: fitted on their two triangles each
     // Stored edges (Medit Edges/Ridges, Gmsh curves) are feature lines, and so
     // are the edges where stored triangles of different references meet.
     std::vector<std::int32_t> user_edges = mesh.elements_of(ElementType::Line);
@@ -216,15 +243,17 @@ std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topolo
     // groups, which on scanned or coarse organic meshes are tessellation noise;
     // pinning them would freeze the worst elements. The surface guard keeps the
     // geometry where such a crease is then smoothed over.
-    std::vector<std::int32_t> kept = significant_features(*model, user_edges, options.min_feature_edges, 2.0 * options.feature_angle);
+    SignificantFeatures significant =
+        significant_features(*model, user_edges, options.min_feature_edges, 2.0 * options.feature_angle, so.corner_angle);
+    corners.insert(corners.end(), significant.corners.begin(), significant.corners.end());
     const std::vector<std::int32_t> detected = model->feature_edges();
-    if (kept.size() == model->feature_edges().size()) {
+    if (significant.edges.size() == model->feature_edges().size()) {
         model->complete(so, user_edges, corners);
     } else {
         so.feature_angle = 180.0;  // only the kept edges (and boundary/non-manifold ones) are features
-        model->complete(so, kept, corners);
+        model->complete(so, significant.edges, corners);
     }
-    if (freed) *freed = freed_by(detected, model->feature_edges(), mesh.points.size());
+    if (freed) *freed = freed_by(detected, *model);
     return model;
 }
 
@@ -246,7 +275,7 @@ void assign_surface_roles(const Topology& topology, const SurfaceModel& model, b
     const bool tets = topology.dimension == 3;
     for (std::size_t v = 0; v < roles.role.size(); ++v) {
         VertexRole& r = roles.role[v];
-        const bool on_surface = tets ? topology.on_boundary[v] != 0 : !topology.vertex_elements.row(v).empty();
+        const bool on_surface = tets ? topology.on_model_surface(v) : !topology.vertex_elements.row(v).empty();
         if (!on_surface) continue;
         // Vertices held for a reason other than lying on the boundary stay held.
         if (r == VertexRole::Fixed && roles.fixed_reason[v] != FixedReason::Boundary) continue;

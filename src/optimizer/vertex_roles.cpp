@@ -16,11 +16,12 @@ namespace {
 // Vertices of lower-dimensional elements are constraints. On planar meshes a
 // boundary edge stored as a Line element only names the boundary (it slides
 // with it), but a Line elsewhere, a Point, or the meeting point of two Lines
-// with different references (two geometric curves) must stay. On tet meshes,
-// stored boundary triangles and edges on the boundary name the boundary surface
-// and its feature lines (the surface model slides them); anything inside the
-// volume (an embedded surface) stays. On surface meshes, Lines are feature
-// lines of the surface model.
+// with different references (two geometric curves) must stay. On volume
+// meshes, stored triangles and quads that are boundary or internal facets
+// (internal_surfaces.hpp) and edges on those surfaces name the model's surfaces
+// and their feature lines (the surface model slides them); anything else
+// inside the volume stays. On surface meshes, Lines are feature lines of the
+// surface model.
 void mark_constraints(const Mesh& mesh, const Topology& topology, bool planar, std::vector<std::uint8_t>& fixed) {
     const int primary_dim = topology.dimension;
     if (primary_dim == 2 && !planar) {
@@ -42,8 +43,9 @@ void mark_constraints(const Mesh& mesh, const Topology& topology, bool planar, s
             return topological_dimension(b.type) == 2 && b.size() > 0;
         });
         if (stored_faces) {
-            faces.reserve(topology.facet_count());
+            faces.reserve(topology.facet_count() + topology.internal_count());
             for (std::size_t i = 0; i < topology.facet_count(); ++i) faces.push_back(sorted_face(topology.facet(i)));
+            for (std::size_t i = 0; i < topology.internal_count(); ++i) faces.push_back(sorted_face(topology.internal_facet(i)));
             std::sort(faces.begin(), faces.end());
         }
         for (const ElementBlock& block : mesh.blocks) {
@@ -56,7 +58,7 @@ void mark_constraints(const Mesh& mesh, const Topology& topology, bool planar, s
                     const auto f = sorted_face({nodes, static_cast<std::size_t>(k)});
                     on_boundary = std::binary_search(faces.begin(), faces.end(), f);
                 } else if (block.type == ElementType::Line) {
-                    on_boundary = topology.on_boundary[nodes[0]] && topology.on_boundary[nodes[1]];
+                    on_boundary = topology.on_model_surface(nodes[0]) && topology.on_model_surface(nodes[1]);
                 }
                 if (!on_boundary)
                     for (int j = 0; j < k; ++j) fixed[nodes[j]] = 1;

@@ -66,6 +66,18 @@ double update_on_estimated_surface(Problem& p, std::int32_t v, Evaluator& eval, 
     return move;
 }
 
+/// On a flat face of the input: in its plane (axis-aligned planes keep their coordinate exactly).
+template <class Evaluator>
+double update_in_plane(Problem& p, std::int32_t v, Evaluator& eval, UpdateScratch& u) {
+    const Vec3& n = p.flat.normal_of(v);
+    FlatSpace<2> space;
+    space.origin = p.mesh.points[v];
+    space.axes = plane_axes(n);
+    space.extents = ring_extents<2>(p, v, space.origin, space.axes);
+    eval.gather(p.topology, p.mesh.points, v, n, element_normals(p));
+    return accept(p, v, search_vertex(space, eval, p.search, u.search), eval);
+}
+
 /// On a given surface; folding is measured against each element's input normal.
 template <class Evaluator>
 double update_on_given_surface(Problem& p, std::int32_t v, Evaluator& eval, UpdateScratch& u) {
@@ -108,7 +120,10 @@ template <class Evaluator>
 double update_vertex(Problem& p, std::int32_t v, Evaluator& eval, UpdateScratch& u, double offset_below) {
     switch (p.roles.role[v]) {
         case VertexRole::Surface:
-            return p.options.surface ? update_on_given_surface(p, v, eval, u) : update_on_estimated_surface(p, v, eval, u, offset_below);
+            if (p.options.surface) return update_on_given_surface(p, v, eval, u);
+            if (p.flat.flat(v) && !(p.options.boundary_offset && p.topology.dimension == 3))
+                return update_in_plane(p, v, eval, u);
+            return update_on_estimated_surface(p, v, eval, u, offset_below);
         case VertexRole::Feature: return update_on_curve(p, v, eval, u, true);
         case VertexRole::Curve: return update_on_curve(p, v, eval, u, false);
         default: return update_interior(p, v, eval, u);

@@ -62,7 +62,7 @@ if command -v groff >/dev/null; then
 fi
 
 expect "complete a subcommand" "optimize" "$(completions dmo op)"
-expect "complete an option" "--boundary --boundary-tolerance --boundary-tolerance-diagonal" \
+expect "complete an option" "--boundary --boundary-offset --boundary-tolerance --boundary-tolerance-diagonal" \
     "$(completions dmo optimize --bou)"
 expect "complete --metric values" "mean_ratio min_angle" "$(completions dmo optimize --metric m)"
 expect "complete --metric=value" "mean_ratio min_angle" "$(completions dmo optimize --metric = m)"

@@ -83,7 +83,8 @@ def main():
     tets = fix_orientation(points, tets)
     n = len(tets)
     cell_data = {
-        "material": [(np.arange(n) % 4 - 1).astype(np.int32) * 70001],
+        # Two materials (the first layer of cells and the rest): an interface that slides.
+        "material": [np.where(points[tets].mean(axis=1)[:, 0] < 1.0 / 3.0, -70001, 140002).astype(np.int32)],
         "heat": [np.sqrt(np.arange(n, dtype=np.float64)) / 7.0],
         "flux": [rng.standard_normal((n, 3)).astype(np.float32)],
     }

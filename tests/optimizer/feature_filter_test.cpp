@@ -167,12 +167,14 @@ TEST(FeatureFilter, CubeKeepsItsEdgesAndDropsASmallBump) {
         return w.find("treated as tessellation noise") != std::string::npos && w.find("--min-feature-edges 1") != std::string::npos;
     });
     ASSERT_NE(said, r.warnings.end());
-    // The bump's crease vertices on no cube edge.
+    // The bump's crease vertices on no cube edge, but those that stay corners
+    // (on a CAD-like model where creases meet or turn sharply).
     std::set<std::int32_t> on_cube, freed;
     for (const auto& [a, b] : cube) on_cube.insert({a, b});
+    const auto model = model_of(mesh).model;
     for (const auto& [a, b] : bump)
         for (std::int32_t v : {a, b})
-            if (!cube.count({a, b}) && !on_cube.count(v)) freed.insert(v);
+            if (!cube.count({a, b}) && !on_cube.count(v) && model->kind(v) != SurfaceVertexKind::Corner) freed.insert(v);
     ASSERT_FALSE(freed.empty());
     EXPECT_EQ(said->substr(0, said->find(' ')), std::to_string(freed.size()));
     o.min_feature_edges = 1;

@@ -34,14 +34,15 @@ int on_faces(const Vec3& p) {  // how many cube faces the point lies on (exactly
 }
 
 // Vertex v of the unit cube moved from p to q: a corner stays bit-identical,
-// and q stays (to rounding) on every cube face p was on.
+// and q stays exactly on every cube face p was on (faces move in their plane,
+// edges along their straight polyline).
 void expect_kept_on_cube(const Vec3& p, const Vec3& q, std::size_t v) {
     if (is_corner(p)) {
         EXPECT_EQ(q, p) << "corner " << v;
     }
     for (int i = 0; i < 3; ++i)
         if (p[i] == 0 || p[i] == 1) {
-            EXPECT_NEAR(q[i], p[i], 1e-12) << "vertex " << v;
+            EXPECT_EQ(q[i], p[i]) << "vertex " << v;
         }
 }
 
