@@ -199,6 +199,14 @@ py::dict data_arrays(const std::vector<DataArray>& arrays) {
     return out;
 }
 
+// Vertex places as a (n, 2) int32 array of (dimension, entity tag); (0, 2) when unknown.
+py::array_t<std::int32_t> places_array(const Mesh& mesh) {
+    py::array_t<std::int32_t> out({static_cast<py::ssize_t>(mesh.vertex_places.size()), py::ssize_t{2}});
+    std::int32_t* data = out.mutable_data();
+    for (const ModelPlace& p : mesh.vertex_places) *data++ = p.dim, *data++ = p.tag;
+    return out;
+}
+
 std::vector<std::string> element_types(const Mesh& mesh) {
     std::vector<std::string> names;
     for (const ElementBlock& block : mesh.blocks) {
@@ -252,6 +260,11 @@ of range or wrong shapes, TypeError for non-numeric arrays.)doc")
         .def_property_readonly("cell_data", [](const Mesh& mesh) { return data_arrays(mesh.cell_data); },
                                "Cell data arrays read from the file, {name: array} with one row per element "
                                "over all blocks in file order (copies).")
+        .def_property_readonly("vertex_places", &places_array,
+                               "Where each point lies on the geometric model, as read from a Gmsh 4.1 file "
+                               "with $Entities: a new (n, 2) int32 array of (dimension, entity tag), dimension "
+                               "0 a model point, 1 a curve, 2 a surface, 3 inside a volume; (0, 2) when the "
+                               "file does not say.")
         .def_property_readonly("primary_type", [](const Mesh& mesh) { return element_type_name(mesh.primary_type()); },
                                "The first, in the order tetrahedron, hexahedron, prism, pyramid, triangle, quad, "
                                "of the highest-dimensional kinds present (optimised_types lists them all).")

@@ -81,6 +81,19 @@ struct ElementBlock {
     std::size_t size() const { return nodes.size() / static_cast<std::size_t>(nodes_per_element(type)); }
 };
 
+/// Where a vertex lies on the geometric model the mesh was made from (a Gmsh 4
+/// node block's entity): on a model point (dim 0), a curve (1), a surface (2)
+/// or inside a volume (3), and the entity's tag.
+struct ModelPlace {
+    std::int8_t dim = -1;  ///< -1: unknown
+    std::int32_t tag = 0;
+};
+/// A model curve and the tags of the model points that bound it (none for a closed curve, e.g. a circle without a vertex).
+struct ModelCurve {
+    std::int32_t tag = 0;
+    std::vector<std::int32_t> points;
+};
+
 struct Mesh {
     int dimension = 3;                   ///< ambient dimension of the file (2 for planar formats that store x,y only)
     std::vector<Vec3> points;            ///< vertex coordinates; planar files have z = 0
@@ -100,6 +113,11 @@ struct Mesh {
     std::vector<std::int32_t> corners;            ///< vertices that must not move
     std::vector<std::int32_t> required_vertices;  ///< vertices that must not move
     std::vector<std::int32_t> ridges;             ///< indices into the elements of kind Line (over all Line blocks, in order)
+
+    // The geometric model (Gmsh 4.1 with $Entities): what the optimiser may
+    // keep fixed (model points) or move along (curves, surfaces).
+    std::vector<ModelPlace> vertex_places;  ///< per vertex, or empty when the file does not say
+    std::vector<ModelCurve> model_curves;   ///< sorted by tag; from $Entities
 
     /// Sections a format keeps verbatim for a faithful round trip, e.g.
     /// {"gmsh:PhysicalNames", "..."}, or Gmsh data sections that are not one
@@ -161,7 +179,9 @@ ElementLabel optimised_element_label(const Mesh& mesh, const MeshFrame& frame, s
 MeshFrame detect_frame(const Mesh& mesh);
 
 /// Checks structural validity: indices in range, finite coordinates, no empty
-/// mesh. Throws InputError naming `source`, the element or vertex and the problem.
+/// mesh, vertex places (none or one per vertex, dimensions -1 to 3), model
+/// curves sorted by tag, each tag once. Throws InputError naming `source`, the
+/// element or vertex and the problem.
 void validate(const Mesh& mesh, const std::string& source);
 /// Checks that every data array has a tuple per vertex or element; throws
 /// InputError "mesh data: point array 'T' has ... values, expected ...".

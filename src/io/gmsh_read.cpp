@@ -765,7 +765,34 @@ private:
                         block.ref[e] = entities_.first_physical(block_entity_dim_[b], block.entity[e]);
                 }
             mesh_.passthrough.emplace_back(gmsh::kNodeEntities, gmsh::node_runs_to_text(node_runs_));
+            if (have_entities_) take_model();
         }
+    }
+
+    // The model the mesh was made from: each vertex's place (the entity of its
+    // node block, listed in $Entities or not) and the curves' end points.
+    // Vertices are the nodes in file order, so the runs give the places.
+    void take_model() {
+        mesh_.vertex_places.reserve(mesh_.points.size());
+        for (const NodeRun& run : node_runs_)
+            mesh_.vertex_places.insert(mesh_.vertex_places.end(), run.count,
+                                       ModelPlace{static_cast<std::int8_t>(run.dim), run.tag});
+        for (const Entity& e : entities_.list) {
+            if (e.dim != 1) continue;
+            ModelCurve curve{e.tag, {}};
+            for (int b : e.bounding) {
+                if (b == std::numeric_limits<int>::min())
+                    fail_file(path_, "$Entities: curve " + std::to_string(e.tag) + " has bounding point tag " +
+                                         std::to_string(b) + ", out of range");
+                curve.points.push_back(b < 0 ? -b : b);  // the sign is the orientation
+            }
+            mesh_.model_curves.push_back(std::move(curve));
+        }
+        std::stable_sort(mesh_.model_curves.begin(), mesh_.model_curves.end(),
+                         [](const ModelCurve& a, const ModelCurve& b) { return a.tag < b.tag; });
+        for (std::size_t c = 1; c < mesh_.model_curves.size(); ++c)
+            if (mesh_.model_curves[c].tag == mesh_.model_curves[c - 1].tag)
+                fail_file(path_, "$Entities lists curve " + std::to_string(mesh_.model_curves[c].tag) + " twice");
     }
 };
 

@@ -107,6 +107,26 @@ void validate_arrays(const std::vector<DataArray>& arrays, std::size_t tuples, c
     }
 }
 
+// Vertex places and model curves (see Mesh): what the optimiser looks up by
+// vertex index or by curve tag.
+void validate_model(const Mesh& mesh, const std::string& source) {
+    const std::size_t places = mesh.vertex_places.size();
+    if (places != 0 && places != mesh.points.size())
+        throw InputError(source + ": " + std::to_string(places) + " vertex places for " +
+                         std::to_string(mesh.points.size()) + " vertices (expected one per vertex, or none)");
+    for (std::size_t i = 0; i < places; ++i) {
+        const int dim = mesh.vertex_places[i].dim;
+        if (dim < -1 || dim > 3)
+            throw InputError(source + ": vertex " + std::to_string(i + 1) + " lies on a model entity of dimension " +
+                             std::to_string(dim) + " (expected 0 to 3, or -1 for unknown)");
+    }
+    for (std::size_t c = 1; c < mesh.model_curves.size(); ++c)
+        if (mesh.model_curves[c].tag <= mesh.model_curves[c - 1].tag)
+            throw InputError(source + ": model curve " + std::to_string(mesh.model_curves[c].tag) +
+                             (mesh.model_curves[c].tag == mesh.model_curves[c - 1].tag ? " is listed twice"
+                                                                                        : " is out of order (model curves go by increasing tag)"));
+}
+
 }  // namespace
 
 void validate_data(const Mesh& mesh) {
@@ -157,6 +177,7 @@ void validate(const Mesh& mesh, const std::string& source) {
     for (const auto* list : {&mesh.corners, &mesh.required_vertices})
         for (std::int32_t v : *list)
             if (v < 0 || v >= n) throw InputError(source + ": constrained vertex " + std::to_string(v + 1) + " out of range");
+    validate_model(mesh, source);
 }
 
 }  // namespace dmo

@@ -53,6 +53,12 @@ Mesh renumbered(const Mesh& mesh, const std::vector<std::int32_t>& order, std::v
         out.point_ref.resize(mesh.point_ref.size());
         for (std::size_t i = 0; i < order.size(); ++i) out.point_ref[i] = mesh.point_ref[static_cast<std::size_t>(order[i])];
     }
+    if (!mesh.vertex_places.empty()) {
+        out.vertex_places.resize(mesh.vertex_places.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+            out.vertex_places[i] = mesh.vertex_places[static_cast<std::size_t>(order[i])];
+    }
+    out.model_curves = mesh.model_curves;
     const auto remap = [&](std::vector<std::int32_t> ids) {
         for (std::int32_t& v : ids) v = rank[static_cast<std::size_t>(v)];
         return ids;

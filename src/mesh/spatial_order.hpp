@@ -16,7 +16,8 @@ std::vector<std::int32_t> spatial_order(const std::vector<Vec3>& points);
 
 /// The parts of `mesh` the optimizer reads, with vertex i of the result being
 /// vertex order[i] of `mesh`, and the elements of the optimised kinds sorted by
-/// their smallest new vertex (with their tags). Line elements keep their order
+/// their smallest new vertex (with their tags); vertex places follow their
+/// vertices, model curves are copied. Line elements keep their order
 /// (ridges index them). With `element_order`, also element_order[i] = the
 /// input index (among the elements of the optimised kinds, blocks in order) of
 /// the result's optimised element i.

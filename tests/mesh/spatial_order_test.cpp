@@ -39,6 +39,9 @@ TEST(SpatialOrder, RenumberedMeshHasTheSameElementsAndConstraints) {
     Mesh m = test::jittered_tet_cube(4, 0.3);
     m.corners = {0, 5};
     m.required_vertices = {7};
+    for (std::size_t v = 0; v < m.points.size(); ++v)
+        m.vertex_places.push_back({static_cast<std::int8_t>(v % 4), static_cast<std::int32_t>(v)});
+    m.model_curves = {{1, {2, 3}}, {4, {}}};
     m.blocks[0].ref.assign(m.blocks[0].size(), 0);
     for (std::size_t e = 0; e < m.blocks[0].size(); ++e) m.blocks[0].ref[e] = static_cast<std::int32_t>(e);
     const std::vector<std::int32_t> order = spatial_order(m.points);
@@ -60,6 +63,14 @@ TEST(SpatialOrder, RenumberedMeshHasTheSameElementsAndConstraints) {
     EXPECT_EQ(order[static_cast<std::size_t>(r.corners[0])], 0);
     EXPECT_EQ(order[static_cast<std::size_t>(r.corners[1])], 5);
     EXPECT_EQ(order[static_cast<std::size_t>(r.required_vertices[0])], 7);
+    // Each vertex keeps its place on the model.
+    ASSERT_EQ(r.vertex_places.size(), m.vertex_places.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        EXPECT_EQ(r.vertex_places[i].tag, order[i]);
+        EXPECT_EQ(r.vertex_places[i].dim, order[i] % 4);
+    }
+    ASSERT_EQ(r.model_curves.size(), 2u);
+    EXPECT_EQ(r.model_curves[0].points, (std::vector<std::int32_t>{2, 3}));
 }
 
 }  // namespace

@@ -472,6 +472,22 @@ class IoTest(unittest.TestCase):
             self.assertTrue(np.array_equal(back.cell_data["mat"], [[7, -8], [0, 0]]))
             self.assertTrue(np.array_equal(back.point_data["T"], [0.5, 1.5, 2.5]))
 
+    def test_vertex_places(self):
+        # Nodes on model points 1 and 2, on curve 1, inside volume 1; tags out of order.
+        msh = ("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n2 1 0 1\n1 0 0 0 0\n2 1 0 0 0\n"
+               "1 0 0 0 1 0 0 0 2 1 -2\n1 0 0 0 1 1 1 0 0\n$EndEntities\n$Nodes\n4 4 1 9\n"
+               "3 1 0 1\n9\n0.2 0.2 0.2\n0 1 0 1\n1\n0 0 0\n0 2 0 1\n2\n1 0 0\n1 1 0 1\n5\n0.5 0 0\n"
+               "$EndNodes\n$Elements\n1 1 1 1\n3 1 4 1\n1 1 5 2 9\n$EndElements\n")
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "model.msh")
+            with open(path, "w") as f:
+                f.write(msh)
+            places = dmo.read(path).vertex_places
+            self.assertEqual(places.dtype, np.int32)
+            self.assertTrue(np.array_equal(places, [[3, 1], [0, 1], [0, 2], [1, 1]]))
+        points, tets, _ = tet_cube(n=2)
+        self.assertEqual(dmo.Mesh(points, tets, type="tetrahedron").vertex_places.shape, (0, 2))
+
     def test_io_errors(self):
         grid = dmo.Mesh(*planar_grid(n=3)[:2])
         with tempfile.TemporaryDirectory() as tmp:
