@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include "dmo/error.hpp"
@@ -12,6 +13,7 @@
 #include "mesh/mesh_utils.hpp"
 #include "mesh/surface_orientation.hpp"
 #include "mesh/vec.hpp"
+#include "optimizer/model_places.hpp"
 #include "optimizer/surface_roles.hpp"
 #include "optimizer/coloring.hpp"
 
@@ -111,10 +113,14 @@ Problem build_problem(Mesh& mesh, const OptimizeOptions& options, const std::vec
     std::vector<std::int32_t> regions = element_regions(mesh, p.frame);  // before the elements are taken
     p.topology = build_topology(take_oriented_elements(mesh, p.frame), mesh.points.size());
     add_internal_surfaces(p.topology, mesh, regions);
+    const std::optional<std::string> misplaced = places_mismatch(mesh, p.topology, p.frame.planar);
+    if (misplaced) mesh.vertex_places.clear();  // the crease detection decides instead
     p.surface_triangles = dmo::surface_triangles(p.topology);
     for (std::int32_t& v : p.surface_triangles) v = input_vertex[static_cast<std::size_t>(v)];
     clock.lap("topology");
     p.roles = assign_roles(mesh, p.topology, p.frame, options);
+    if (misplaced)
+        p.roles.warnings.push_back("the file's model entities of the vertices are not used: " + *misplaced);
     clock.lap("roles");
     p.surface_mesh = !p.frame.volume() && !p.frame.planar;
     const bool sliding_tets = p.frame.volume() && options.boundary == BoundaryMode::Slide;

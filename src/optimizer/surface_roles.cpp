@@ -10,6 +10,7 @@
 
 #include "dmo/metrics.hpp"
 #include "mesh/vec.hpp"
+#include "optimizer/model_places.hpp"
 
 namespace dmo {
 
@@ -234,6 +235,14 @@ std::unique_ptr<SurfaceModel> build_surface_model(const Mesh& mesh, const Topolo
     so.feature_angle = options.feature_angle;
     so.corner_angle = options.feature_angle;
     so.threads = options.threads;
+    if (!mesh.vertex_places.empty()) {
+        // The file says where the model's curves and points are: no crease detection.
+        const std::vector<std::int32_t> curves = model_curve_edges(mesh, triangles), points = model_point_vertices(mesh);
+        user_edges.insert(user_edges.end(), curves.begin(), curves.end());
+        corners.insert(corners.end(), points.begin(), points.end());
+        so.feature_angle = 180.0;
+        return std::make_unique<SurfaceModel>(mesh.points, std::move(triangles), so, user_edges, corners);
+    }
     if (options.min_feature_edges <= 1) return std::make_unique<SurfaceModel>(mesh.points, triangles, so, user_edges, corners);
     // First a look at the creases only, then the model is finished with the significant ones.
     so.features_only = true;

@@ -124,6 +124,15 @@ VertexRoles assign_roles(const Mesh& mesh, const Topology& topology, const MeshF
     for (std::int32_t v : mesh.required_vertices) user_fixed[v] = 1;
     mark_constraints(mesh, topology, frame.planar, constraint);
     for (std::int32_t v : topology.elements) used[v] = 1;
+    // The model the file names: its points stay; a vertex inside the volume on a
+    // model curve or surface whose faces the mesh does not show stays too.
+    std::size_t embedded = 0;
+    for (std::size_t v = 0; v < mesh.vertex_places.size(); ++v) {
+        const int dim = mesh.vertex_places[v].dim;
+        if (dim == 0) user_fixed[v] = 1;
+        if (topology.dimension == 3 && used[v] && dim >= 0 && dim < 3 && !topology.on_model_surface(v) && !constraint[v])
+            constraint[v] = 1, ++embedded;
+    }
 
     const bool planar_2d = topology.dimension == 2 && frame.planar;
     std::vector<std::uint8_t> slides(n, 0);
@@ -175,6 +184,9 @@ VertexRoles assign_roles(const Mesh& mesh, const Topology& topology, const MeshF
     if (topology.non_manifold_facets > 0)
         roles.warnings.push_back(std::to_string(topology.non_manifold_facets) +
                                  " non-manifold facets (shared by more than two elements): their vertices are held fixed");
+    if (embedded > 0)
+        roles.warnings.push_back(std::to_string(embedded) + " vertices inside the volume lie on model curves or surfaces "
+                                 "whose faces the mesh does not store: held fixed");
     if (bow_ties > 0)
         roles.warnings.push_back(std::to_string(bow_ties) + " non-manifold boundary vertices held fixed");
     return roles;
