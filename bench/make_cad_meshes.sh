@@ -15,8 +15,8 @@
 #                        left out, so slivers remain (min mean ratio about 0.01-0.03)
 #   *.model.msh          each of them with every element (Mesh.SaveAll: points, curve lines,
 #                        all triangles), the same nodes: the model that check_cad.py reads
-#   *_frozen.msh         multi-material meshes only: the copy with its interfaces stored as a
-#                        physical surface (bench/cad/freeze_interface.py), which dmo holds fixed
+#   *_frozen.msh         multi-material meshes only: the copy with a point element on every
+#                        interface vertex (bench/cad/freeze_interface.py), which dmo holds fixed
 # Reruns give byte-identical files. Then bench/cad/check_cad.py compares each mesh with itself
 # (every figure must be zero) and a table lists the meshes: vertices, tets, planar faces,
 # curves, model points, interface vertices, mean ratio.

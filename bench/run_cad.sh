@@ -18,9 +18,7 @@
 #   --boundary fixed    every boundary vertex kept
 #   DMO_ARGS            when given
 #   interface frozen    multi-material meshes: the default command on NAME_frozen.msh, whose
-#                       interfaces are stored as triangles; today dmo holds the vertices of stored
-#                       triangles inside the volume fixed (if that changes, this row's 'interface
-#                       moved' column no longer reads 0 and the row stops being the frozen reference)
+#                       interface vertices carry point elements (dmo holds those fixed)
 # The table has check_cad.py's columns (see its --help): the boundary's Hausdorff bound is the
 # run's boundary_tolerance_diagonal from dmo's report. Below it, per mesh, what the default run
 # meets: planar faces, curves and model points exact (1e-12 of the diagonal), interface moved
