@@ -236,7 +236,7 @@ int run_optimize(const OptimizeArgs& a) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (o.progress) std::fprintf(stderr, "\n");
     dmo::WriteOptions w = wopt;
-    w.cell_quality = q_after;
+    w.cell_quality = dmo::all_element_qualities(mesh, frame, o.metric, q_after);  // every element's own
     w.cell_quality_name = dmo::metric_name(o.metric);
     const auto write_start = std::chrono::steady_clock::now();
     write_output(a.io, mesh, w, a.quiet);

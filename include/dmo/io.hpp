@@ -19,8 +19,10 @@ struct WriteOptions {
     bool binary = false;                  ///< binary variant where the format has one (PLY, STL, Gmsh, VTK)
     std::string msh_version = "4.1";      ///< Gmsh version to write: "4.1" or "2.2"
     bool compress = true;                 ///< binary VTU: zlib-compressed arrays (when dmo has zlib)
-    /// Optional per-element cell data written as a scalar array where the format
-    /// supports it (VTK, VTU): one value per optimised element (MeshFrame), in file order.
+    /// Optional per-element quality written as a scalar cell array where the
+    /// format carries cell data (VTK, VTU, Gmsh $ElementData): one value per
+    /// element over all blocks in file order (all_element_qualities()), or one
+    /// per optimised element (MeshFrame), the others then NaN.
     std::vector<double> cell_quality;
     std::string cell_quality_name = "quality";
 };

@@ -35,4 +35,12 @@ void require_metric_defined(Metric metric, const MeshFrame& frame);
 std::vector<double> element_qualities(const Mesh& mesh, Metric metric);
 std::vector<double> element_qualities(const Mesh& mesh, const MeshFrame& frame, Metric metric);
 
+/// Every element's own quality, over all blocks in file order (the cell
+/// order of VTK and Gmsh data): the optimised elements' from `optimised`
+/// (numbered as element_qualities() numbers them), the other 2D elements (a
+/// volume mesh's boundary triangles) along their own normal, NaN where the
+/// metric does not apply (points, lines, kinds it does not define).
+std::vector<double> all_element_qualities(const Mesh& mesh, const MeshFrame& frame, Metric metric,
+                                          std::span<const double> optimised);
+
 }  // namespace dmo

@@ -18,6 +18,7 @@
 #include <unordered_map>
 
 #include "dmo/error.hpp"
+#include "io/cell_quality.hpp"
 #include "io/formats.hpp"
 #include "io/data_arrays.hpp"
 #include "io/gmsh_common.hpp"
@@ -317,7 +318,7 @@ std::function<std::int64_t(std::int64_t)> tag_map(const std::vector<std::int64_t
 
 // Point and cell data as $NodeData / $ElementData (one plain section per
 // array, values as doubles), then the data sections kept from a Gmsh file.
-void write_data_sections(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
+void write_data_sections(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary, const DataArray* quality) {
     const auto same = [](std::int64_t t) { return t; };
     for (const DataArray& a : mesh.point_data)
         gmsh::write_data(out, gmsh::section_of(gmsh::DataKind::Node, a, plan.node_tags), binary, same);
@@ -329,8 +330,9 @@ void write_data_sections(TextSink& out, const Mesh& mesh, const Plan& plan, bool
         else element_ids.insert(element_ids.end(), block.size(), -1);  // no original tags to match
     }
     for (const DataArray& a : mesh.cell_data)
-        if (!repeats_element_tags(mesh, a))
+        if (!repeats_element_tags(mesh, a) && !(quality && a.name == quality->name))
             gmsh::write_data(out, gmsh::section_of(gmsh::DataKind::Element, a, element_tags), binary, same);
+    if (quality) gmsh::write_data(out, gmsh::section_of(gmsh::DataKind::Element, *quality, element_tags), binary, same);
     const auto nodes = tag_map(mesh.point_ids, plan.node_tags, "node");
     const auto elements = tag_map(element_ids, element_tags, "element");
     for (const gmsh::DataKind kind : {gmsh::DataKind::Node, gmsh::DataKind::Element, gmsh::DataKind::ElementNode})
@@ -478,7 +480,7 @@ void write_elements_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool b
     out << "$EndElements\n";
 }
 
-void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
+void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary, const DataArray* quality) {
     write_header(out, "4.1", binary);
     write_physical_names(out, mesh);
     if (plan.write_entities) {
@@ -494,10 +496,10 @@ void write_v4(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
 
     write_nodes_v4(out, mesh, plan, binary);
     write_elements_v4(out, mesh, plan, binary);
-    write_data_sections(out, mesh, plan, binary);
+    write_data_sections(out, mesh, plan, binary, quality);
 }
 
-void write_v2(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
+void write_v2(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary, const DataArray* quality) {
     write_header(out, "2.2", binary);
     write_physical_names(out, mesh);
 
@@ -552,7 +554,7 @@ void write_v2(TextSink& out, const Mesh& mesh, const Plan& plan, bool binary) {
     }
     if (binary) out << "\n";
     out << "$EndElements\n";
-    write_data_sections(out, mesh, plan, binary);
+    write_data_sections(out, mesh, plan, binary, quality);
 }
 
 }  // namespace
@@ -564,11 +566,18 @@ void write_gmsh(std::ostream& stream, const Mesh& mesh, const WriteOptions& opti
     else if (options.msh_version != "4.1" && options.msh_version != "4" && !options.msh_version.empty())
         throw OptionError("unsupported Gmsh version '" + options.msh_version + "' (use 2.2 or 4.1)");
     const Plan plan = make_plan(mesh, v4);
+    // The element quality as one more $ElementData (NaN where it does not apply).
+    DataArray quality;
+    if (!options.cell_quality.empty()) {
+        quality.name = options.cell_quality_name.empty() ? "quality" : options.cell_quality_name;
+        quality.reals = quality_per_cell(mesh, options.cell_quality);
+    }
+    const DataArray* q = options.cell_quality.empty() ? nullptr : &quality;
     TextSink out(stream);
     if (v4)
-        write_v4(out, mesh, plan, options.binary);
+        write_v4(out, mesh, plan, options.binary, q);
     else
-        write_v2(out, mesh, plan, options.binary);
+        write_v2(out, mesh, plan, options.binary, q);
     out.flush();
 }
 

@@ -1,3 +1,4 @@
+#include "io/cell_quality.hpp"
 #include "io/vtk_cells.hpp"
 
 #include <algorithm>
@@ -314,23 +315,7 @@ CellDataOut writer_cell_data(const Mesh& mesh, const WriteOptions& options) {
             }
     }
     if (!options.cell_quality.empty()) {
-        const MeshFrame frame = detect_frame(mesh);
-        const std::size_t expected = optimised_element_count(mesh, frame);
-        if (options.cell_quality.size() != expected)
-            throw OutputError("cell quality has " + std::to_string(options.cell_quality.size()) +
-                              " values, but the mesh has " + std::to_string(expected) + " " + frame.kinds_name() +
-                              " elements");
-        out.quality.reserve(cells);
-        std::size_t next = 0;
-        for (const ElementBlock& block : mesh.blocks) {
-            if (frame.optimised(block.type)) {
-                out.quality.insert(out.quality.end(), options.cell_quality.begin() + static_cast<std::ptrdiff_t>(next),
-                                   options.cell_quality.begin() + static_cast<std::ptrdiff_t>(next + block.size()));
-                next += block.size();
-            } else {
-                out.quality.insert(out.quality.end(), block.size(), 1.0);
-            }
-        }
+        out.quality = quality_per_cell(mesh, options.cell_quality);
         out.quality_name = quality_name;
     }
     return out;

@@ -87,15 +87,14 @@ struct CellDataOut {
     /// reference already holds them (it is read back as the reference); else
     /// 0 for blocks without.
     std::vector<std::int32_t> ref;
-    /// options.cell_quality spread over all cells: the value for elements of
-    /// the primary type, and 1 for the other (lower-dimensional) cells, since
-    /// a VTK cell array needs a value for every cell. Empty when no quality was given.
+    /// options.cell_quality over all cells (io/cell_quality.hpp: NaN for the
+    /// elements it gives no value). Empty when no quality was given.
     std::vector<double> quality;
     std::string quality_name;
 };
 
-/// Builds the cell data; throws OutputError when options.cell_quality does not
-/// have one value per element of the primary type.
+/// Builds the cell data; throws OutputError when options.cell_quality has
+/// neither one value per element nor one per optimised element.
 CellDataOut writer_cell_data(const Mesh& mesh, const WriteOptions& options);
 
 /// Total number of elements over all blocks.

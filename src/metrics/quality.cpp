@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "dmo/error.hpp"
@@ -126,6 +127,35 @@ std::vector<double> element_qualities(const Mesh& mesh, const MeshFrame& frame, 
                 element_quality(metric, type, std::span<const Vec3>(p, static_cast<std::size_t>(k)), n);
         }
         first += block.size();
+    }
+    return out;
+}
+
+std::vector<double> all_element_qualities(const Mesh& mesh, const MeshFrame& frame, Metric metric,
+                                          std::span<const double> optimised) {
+    std::vector<double> out;
+    std::size_t next = 0;
+    for (const ElementBlock& block : mesh.blocks) {
+        if (frame.optimised(block.type)) {
+            const std::size_t n = std::min(block.size(), optimised.size() - std::min(next, optimised.size()));
+            out.insert(out.end(), optimised.begin() + static_cast<std::ptrdiff_t>(next),
+                       optimised.begin() + static_cast<std::ptrdiff_t>(next + n));
+            out.insert(out.end(), block.size() - n, std::numeric_limits<double>::quiet_NaN());
+            next += block.size();
+            continue;
+        }
+        const bool measured = topological_dimension(block.type) == 2 && metric_supports(metric, block.type);
+        const auto k = static_cast<std::size_t>(nodes_per_element(block.type));
+        for (std::size_t e = 0; e < block.size(); ++e) {
+            if (!measured) {
+                out.push_back(std::numeric_limits<double>::quiet_NaN());
+                continue;
+            }
+            Vec3 p[4];
+            for (std::size_t j = 0; j < k; ++j) p[j] = mesh.points[static_cast<std::size_t>(block.nodes[k * e + j])];
+            const Vec3 n = cross(p[1] - p[0], p[k - 1] - p[0]);  // its own normal: positive unless degenerate
+            out.push_back(norm2(n) > 0 ? element_quality(metric, block.type, std::span<const Vec3>(p, k), normalized(n)) : 0.0);
+        }
     }
     return out;
 }

@@ -114,8 +114,9 @@ def main():
         r = dmo("optimize", path("in.msh"), "-o", path("out.msh"), "--quiet")
         check(r.returncode == 0, f"optimize msh failed: {r.stderr}")
         text = open(path("out.msh")).read()
-        check(text.count("$NodeData") == 2 and text.count("$ElementData") == 3,
-              "optimize msh: expected 2 $NodeData and 3 $ElementData sections")
+        # The three cell arrays and the element quality.
+        check(text.count("$NodeData") == 2 and text.count("$ElementData") == 4,
+              "optimize msh: expected 2 $NodeData and 4 $ElementData sections")
         out, given = meshio.read(path("out.msh")), meshio.read(path("in.msh"))  # meshio's text may round
         for name in cell_data:
             got = cell_array(out, name) if name in out.cell_data else None

@@ -47,9 +47,14 @@ TEST(VtkIo, CellQualityArray) {
     const std::string path = temp_path("q.vtk");
     write_mesh(path, tet_mesh_with_refs(), Format::Auto, options);
     const std::string text = read_file(path);
-    // Lower-dimensional cells (1 point, 2 lines, 2 triangles) get 1, the tets their quality.
-    EXPECT_NE(text.find("SCALARS mean_ratio double 1\nLOOKUP_TABLE default\n1\n1\n1\n1\n1\n0.5\n0.25\n"),
-              std::string::npos);
+    // Given for the tets only: the lower-dimensional cells (1 point, 2 lines, 2 triangles) get NaN.
+    EXPECT_NE(text.find("SCALARS mean_ratio double 1\nLOOKUP_TABLE default\nnan\nnan\nnan\nnan\nnan\n0.5\n0.25\n"),
+              std::string::npos)
+        << text;
+    // Given for every cell: as given.
+    options.cell_quality = {0.1, 0.2, 0.3, 0.4, 0.6, 0.5, 0.25};
+    write_mesh(path, tet_mesh_with_refs(), Format::Auto, options);
+    EXPECT_NE(read_file(path).find("LOOKUP_TABLE default\n0.1\n0.2\n0.3\n0.4\n0.6\n0.5\n0.25\n"), std::string::npos);
     EXPECT_NE(text.find("SCALARS ref int 1\nLOOKUP_TABLE default\n7\n5\n6\n3\n4\n1\n2\n"), std::string::npos);
     const Mesh back = read_mesh(path);
     EXPECT_EQ(back.blocks.at(3).ref, (std::vector<std::int32_t>{1, 2}));

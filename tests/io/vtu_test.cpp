@@ -34,8 +34,9 @@ TEST(VtuIo, CellQualityArray) {
     const std::string path = temp_path("q.vtu");
     write_mesh(path, tet_mesh_with_refs(), Format::Auto, options);
     const std::string text = read_file(path);
-    EXPECT_NE(text.find("Name=\"q&lt;&amp;&gt;\" format=\"ascii\">\n1\n1\n1\n1\n1\n0.5\n0.25\n</DataArray>"),
-              std::string::npos);
+    EXPECT_NE(text.find("Name=\"q&lt;&amp;&gt;\" format=\"ascii\">\nnan\nnan\nnan\nnan\nnan\n0.5\n0.25\n</DataArray>"),
+              std::string::npos)
+        << text;
     expect_same_blocks(tet_mesh_with_refs(), read_mesh(path), true);
     options.cell_quality.push_back(3.0);
     EXPECT_THROW(write_mesh(path, tet_mesh_with_refs(), Format::Auto, options), OutputError);

@@ -1,5 +1,5 @@
 // The quality summary (min, max, mean, nearest-rank percentiles, histogram,
-// inverted count) against a plain sort of the values.
+// inverted count) against a plain sort of the values; every element's own quality.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "dmo/metrics.hpp"
 #include "dmo/quality.hpp"
 
 namespace dmo {
@@ -79,6 +80,33 @@ TEST(Summarize, Empty) {
     EXPECT_EQ(s.count, 0u);
     EXPECT_EQ(s.histogram.size(), 5u);
     EXPECT_TRUE(s.percentiles.empty());
+}
+
+}  // namespace
+}  // namespace dmo
+
+namespace dmo {
+namespace {
+
+// Every element's own quality: the optimised tets as given, a boundary
+// triangle along its own normal (whatever its winding), lines and points NaN.
+TEST(AllElementQualities, EachElementItsOwn) {
+    Mesh m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    ElementBlock point{ElementType::Point, {3}, {}, {}, {}};
+    ElementBlock line{ElementType::Line, {0, 1}, {}, {}, {}};
+    ElementBlock tri{ElementType::Triangle, {0, 2, 1, 0, 1, 2}, {}, {}, {}};
+    ElementBlock tet{ElementType::Tetrahedron, {0, 1, 2, 3}, {}, {}, {}};
+    m.blocks = {point, line, tri, tet};
+    const MeshFrame frame = detect_frame(m);
+    const std::vector<double> q = all_element_qualities(m, frame, Metric::MeanRatio, std::vector<double>{0.75});
+    ASSERT_EQ(q.size(), 5u);
+    EXPECT_TRUE(std::isnan(q[0]));
+    EXPECT_TRUE(std::isnan(q[1]));
+    const double right_triangle = triangle_quality(Metric::MeanRatio, m.points[0], m.points[1], m.points[2], {0, 0, 1});
+    EXPECT_DOUBLE_EQ(q[2], right_triangle);
+    EXPECT_DOUBLE_EQ(q[3], right_triangle);
+    EXPECT_EQ(q[4], 0.75);
 }
 
 }  // namespace
