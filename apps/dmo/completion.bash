@@ -47,7 +47,7 @@ _dmo() {
         optimize)
             opts="-o --output --boundary --metric --iterations --grid --depth --tolerance --stall-sweeps
                   --min-improvement --focus --max-recenters --feature-angle --surface --surface-tolerance
-                  --surface-tolerance-diagonal --boundary-offset --hausdorff --boundary-tolerance
+                  --surface-tolerance-diagonal --boundary-offset --hausdorff --polish --boundary-tolerance
                   --boundary-tolerance-diagonal --min-feature-edges --threads --format $output --report
                   --histogram -q --quiet -h --help" ;;
         quality) opts="--metric --json --histogram --worst --format -h --help" ;;

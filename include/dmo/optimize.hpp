@@ -76,6 +76,12 @@ struct OptimizeOptions {
     /// `focus`; every vertex when focus <= 0): the offset is for the worst tets.
     /// false (default): boundary vertices stay on the estimated surface (flat faces stay flat).
     bool boundary_offset = option_default<bool>("boundary_offset");
+    /// Sweeps after the max-min ones that minimise the sum of 1/quality per
+    /// vertex, by descent (polish_search.hpp): no element below the mesh's 1st
+    /// percentile gets worse and none falls below it, so the minimum and the
+    /// lowest percentiles stay while the mean rises. 0 = none; also none with
+    /// min_improvement > 0 or while elements are inverted.
+    int polish_sweeps = option_default<int>("polish_sweeps");
     /// Absolute bound (mesh units) on the two-sided distance between the input
     /// and output surfaces the guard measures, beside the relative bounds; 0 = none.
     double hausdorff = option_default<double>("hausdorff");

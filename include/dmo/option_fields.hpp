@@ -27,6 +27,7 @@ inline constexpr OptionField kOptionFields[] = {
     {"min_improvement", &OptimizeOptions::min_improvement},
     {"focus", &OptimizeOptions::focus},
     {"max_recenters", &OptimizeOptions::max_recenters},
+    {"polish_sweeps", &OptimizeOptions::polish_sweeps},
     {"feature_angle", &OptimizeOptions::feature_angle},
     {"surface_tolerance", &OptimizeOptions::surface_tolerance},
     {"surface_tolerance_diagonal", &OptimizeOptions::surface_tolerance_diagonal},

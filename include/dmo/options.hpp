@@ -60,6 +60,12 @@ inline constexpr std::array kOptions{
     OptionSpec{.name = "focus", .key = "focus", .flag = "--focus", .type = OptionType::Real, .value = 0.1, .lo = 0, .hi = 1e3,
                .help = "After the first sweep, optimise only vertices whose quality is below the current minimum plus this",
                .default_note = "; 0 = every vertex in every sweep"},
+    OptionSpec{.name = "polish_sweeps", .key = "polish_sweeps", .flag = "--polish", .type = OptionType::Integer,
+               .value = 2, .lo = 0, .hi = 1000,
+               .help = "Sweeps after the max-min sweeps that raise the whole distribution: each vertex minimises the sum "
+                       "of 1/quality over its elements; no element below the 1st percentile gets worse and none falls "
+                       "below it (none with --min-improvement)",
+               .default_note = "; 0 = none"},
     OptionSpec{.name = "max_recenters", .key = "max_recenters", .flag = "--max-recenters", .type = OptionType::Integer,
                .value = 4, .lo = 0, .hi = 1000, .help = "Border re-centrings allowed per vertex update"},
     OptionSpec{.name = "feature_angle", .key = "feature_angle", .flag = "--feature-angle", .type = OptionType::Real,

@@ -9,6 +9,7 @@
 #include "optimizer/evaluators.hpp"
 #include "optimizer/fast_mean_ratio.hpp"
 #include "optimizer/fast_surface_mean_ratio.hpp"
+#include "optimizer/polish_evaluator.hpp"
 #include "optimizer/vertex_update.hpp"
 
 namespace dmo {
@@ -68,12 +69,58 @@ void Sweeper::run(OptimizeReport& report) {
     // The algebraic fast path serves the default metric on every mesh: volume kinds, triangles and quads.
     const bool fast = o.fast_path && !o.user_metric && o.metric == Metric::MeanRatio;
     const Topology& t = p_.topology;
-    if (fast && t.only(ElementType::Tetrahedron)) return run_with(FastMeanRatioEvaluator<ElementType::Tetrahedron>{}, report);
-    if (fast && t.only(ElementType::Triangle) && p_.frame.planar) return run_with(FastMeanRatioEvaluator<ElementType::Triangle>{}, report);
-    if (fast && t.only(ElementType::Triangle)) return run_with(FastSurfaceMeanRatioEvaluator{}, report);
-    if (fast && t.dimension == 3) return run_with(CornerMeanRatioEvaluator<3>{}, report);
-    if (fast) return run_with(CornerMeanRatioEvaluator<2>{}, report);
-    run_with(GeneralEvaluator(o.metric, user_metric(o)), report);
+    if (fast && t.only(ElementType::Tetrahedron)) run_with(FastMeanRatioEvaluator<ElementType::Tetrahedron>{}, report);
+    else if (fast && t.only(ElementType::Triangle) && p_.frame.planar) run_with(FastMeanRatioEvaluator<ElementType::Triangle>{}, report);
+    else if (fast && t.only(ElementType::Triangle)) run_with(FastSurfaceMeanRatioEvaluator{}, report);
+    else if (fast && t.dimension == 3) run_with(CornerMeanRatioEvaluator<3>{}, report);
+    else if (fast) run_with(CornerMeanRatioEvaluator<2>{}, report);
+    else run_with(GeneralEvaluator(o.metric, user_metric(o)), report);
+    polish(report);
+}
+
+void Sweeper::polish(OptimizeReport& report) {
+    const OptimizeOptions& o = p_.options;
+    // Not while elements are inverted, after a guard violation, with no sweeps
+    // allowed, or when moves must raise the vertex quality (the polish keeps it).
+    if (o.polish_sweeps <= 0 || inverted_now_ > 0 || report.stop_reason.rfind("result guard", 0) == 0 ||
+        o.max_iterations == 0 || o.min_improvement > 0)
+        return;
+    PolishEvaluator prototype(o.metric, user_metric(o));
+    // The 1st percentile is protected: below it no element gets worse, none falls below it.
+    std::vector<double> sorted(q_);
+    const auto rank = static_cast<std::ptrdiff_t>(0.01 * static_cast<double>(sorted.size()));
+    std::nth_element(sorted.begin(), sorted.begin() + rank, sorted.end());
+    prototype.set_level(sorted.empty() ? 0.0 : sorted[static_cast<std::size_t>(rank)]);
+    const SearchParams search = p_.search;
+    // A small grid: the max-min sweeps found the region; the polish moves within it.
+    p_.search.n = 3;
+    p_.search.depth = 4;
+    focus_below_ = std::numeric_limits<double>::infinity();
+    offset_below_ = -std::numeric_limits<double>::infinity();  // on the surface only
+    for (std::size_t v = 0; v < active_.size(); ++v) active_[v].store(p_.movable[v], std::memory_order_relaxed);
+    for (int k = 1; k <= o.polish_sweeps; ++k) {
+        const auto sweep_start = std::chrono::steady_clock::now();
+        const int sweep = report.iterations + 1;
+        const std::size_t due = select_due();
+        const SweepCounts counts = sweep_colours(sweep, prototype, due < 16 ? 1 : threads_);
+        refresh_qualities(counts.moved);
+        for (std::int32_t e : dirty_list_) dirty_[static_cast<std::size_t>(e)] = 0;
+        const SweepQuality now = sweep_quality(q_, changeable_);
+        const std::string violation = guard_violation(p_.mesh.points, logs_, p_.box, now.inverted, inverted_now_, now.min, min_now_);
+        if (!violation.empty()) {
+            undo_sweep();
+            report.warnings.push_back("result guard: polish sweep " + std::to_string(k) + " undone (" + violation + ")");
+            break;
+        }
+        SweepRecord rec{sweep, now.min, now.mean, counts.updates, counts.moved, counts.max_move, 0.0};
+        rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sweep_start).count();
+        report.vertex_updates += rec.updates;
+        report.iterations = sweep;
+        report.history.push_back(rec);
+        if (o.progress) o.progress(sweep, rec.min_quality, rec.mean_quality);
+        if (counts.moved == 0) break;
+    }
+    p_.search = search;
 }
 
 template <class Evaluator>

@@ -35,6 +35,8 @@ private:
 
     template <class Evaluator>
     void run_with(const Evaluator& prototype, OptimizeReport& report);
+    /// The polish sweeps (polish_evaluator.hpp) after the max-min sweeps.
+    void polish(OptimizeReport& report);
     /// Lists each colour's due vertices for this sweep; returns how many are active.
     std::size_t select_due();
     template <class Evaluator>

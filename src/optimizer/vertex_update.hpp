@@ -1,11 +1,14 @@
 #pragma once
 // One vertex update: the candidate space of the vertex's role, the search
 // (Algorithm 1) with the sweep's evaluator, and the move when it improves.
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 
 #include "mesh/vec.hpp"
 #include "optimizer/fast_mean_ratio.hpp"
+#include "optimizer/polish_evaluator.hpp"
+#include "optimizer/polish_search.hpp"
 #include "optimizer/problem.hpp"
 #include "optimizer/role_spaces.hpp"
 #include "optimizer/untangling_evaluator.hpp"
@@ -27,6 +30,8 @@ inline const std::vector<Vec3>* element_normals(const Problem& p) {
 template <int D, class Evaluator>
 bool worth_moving(const Problem& p, const SearchResult<D>& r, const Evaluator& eval) {
     if constexpr (std::is_same_v<Evaluator, UntanglingEvaluator<ResultBox>>) return r.improved;  // scores, not qualities
+    if constexpr (std::is_same_v<Evaluator, PolishEvaluator>)  // scores: a gain above rounding
+        return r.improved && r.quality - r.start_quality > 1e-9 * std::abs(r.start_quality);
     return r.improved && (p.options.min_improvement <= 0 ||
                           eval.to_quality(r.quality) - eval.to_quality(r.start_quality) > p.options.min_improvement);
 }

@@ -220,7 +220,7 @@ class OptionsTest(unittest.TestCase):
         o = dmo.OptimizeOptions()
         expected = dict(metric="mean_ratio", grid=8, depth=3, initial_scale=0.5, max_recenters=4,
                         max_iterations=100, tolerance=1e-4, stall_sweeps=3, min_improvement=0.0,
-                        focus=0.1, boundary="slide", surface_tolerance=0.15,
+                        focus=0.1, polish_sweeps=2, boundary="slide", surface_tolerance=0.15,
                         surface_tolerance_diagonal=1.5e-3, boundary_tolerance=0.6,
                         boundary_tolerance_diagonal=3e-3, boundary_offset=False, hausdorff=0.0, feature_angle=40.0,
                         min_feature_edges=40, threads=0, fast_path=True, active_set=True)
