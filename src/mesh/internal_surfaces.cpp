@@ -29,12 +29,14 @@ bool names_material(std::string_view name) {
 
 namespace {
 
-// The first material array: one integer value per element (integer-valued reals count: Gmsh stores doubles).
+// The first material array: one integer value per element (integer-valued reals count: Gmsh stores doubles),
+// each exactly representable (NaN, inf and huge values make it no material array).
 const DataArray* material_array(const Mesh& mesh, std::size_t element_count) {
     for (const DataArray& a : mesh.cell_data) {
         if (a.components != 1 || a.tuples() != element_count || !names_material(a.name)) continue;
         bool integral = true;
-        for (std::size_t i = 0; i < a.value_count() && integral; ++i) integral = a.value(i) == std::trunc(a.value(i));
+        for (std::size_t i = 0; i < a.value_count() && integral; ++i)
+            integral = a.value(i) == std::trunc(a.value(i)) && std::abs(a.value(i)) < 9007199254740992.0;  // 2^53: exact as int64
         if (integral) return &a;
     }
     return nullptr;

@@ -127,10 +127,21 @@ TEST(MaterialInterfaces, RegionsFromReferencesEntitiesOrMaterialArraysAgree) {
                   c = run(by_array, BoundaryMode::Slide);
     EXPECT_EQ(a.mesh.points, b.mesh.points);
     EXPECT_EQ(a.mesh.points, c.mesh.points);
-    // A cell array that is not a material id does not split the mesh.
+    // A cell array that is not a material id does not split the mesh; nor does a
+    // material-named one whose values are not all exact integers.
     Mesh by_other = by_array;
     by_other.cell_data[0].name = "temperature";
-    EXPECT_NE(run(by_other, BoundaryMode::Slide).mesh.points, a.mesh.points);
+    const Outcome other = run(by_other, BoundaryMode::Slide);
+    EXPECT_NE(other.mesh.points, a.mesh.points);
+    for (const double bad : {std::nan(""), 1e300, 2.5}) {
+        Mesh by_bad = by_array;
+        DataArray& values = by_bad.cell_data[0];
+        values.type = ValueType::Float64;
+        for (std::int64_t r : values.integers) values.reals.push_back(static_cast<double>(r));
+        values.integers.clear();
+        values.reals[3] = bad;
+        EXPECT_EQ(run(by_bad, BoundaryMode::Slide).mesh.points, other.mesh.points) << bad;
+    }
 }
 
 TEST(MaterialInterfaces, StoredInteriorFacesAreSurfacesToo) {
