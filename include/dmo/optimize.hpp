@@ -76,8 +76,8 @@ struct OptimizeOptions {
     /// `focus`; every vertex when focus <= 0): the offset is for the worst tets.
     /// false (default): boundary vertices stay on the estimated surface (flat faces stay flat).
     bool boundary_offset = option_default<bool>("boundary_offset");
-    /// Sweeps after the max-min ones that minimise the sum of 1/quality per
-    /// vertex, by descent (polish_search.hpp): no element below the mesh's 1st
+    /// Sweeps after the max-min ones that minimise the sum of 1/quality^3
+    /// (2D elements: 1/quality) per vertex, by descent (polish_search.hpp): no element below the mesh's 1st
     /// percentile gets worse and none falls below it, so the minimum and the
     /// lowest percentiles stay while the mean rises. 0 = none; also none with
     /// min_improvement > 0 or while elements are inverted.

@@ -63,7 +63,7 @@ inline constexpr std::array kOptions{
     OptionSpec{.name = "polish_sweeps", .key = "polish_sweeps", .flag = "--polish", .type = OptionType::Integer,
                .value = 2, .lo = 0, .hi = 1000,
                .help = "Sweeps after the max-min sweeps that raise the whole distribution: each vertex minimises the sum "
-                       "of 1/quality over its elements; no element below the 1st percentile gets worse and none falls "
+                       "of 1/quality^3 (2D: 1/quality) over its elements; no element below the 1st percentile gets worse and none falls "
                        "below it (none with --min-improvement)",
                .default_note = "; 0 = none"},
     OptionSpec{.name = "max_recenters", .key = "max_recenters", .flag = "--max-recenters", .type = OptionType::Integer,

@@ -140,6 +140,23 @@ public:
         else return 2.0 * 1.7320508075688772 * s;  // q = 4 sqrt(3) A / sum l^2 = 2 sqrt(3) (2A) / sum l^2
     }
 
+    std::size_t term_count() const { return terms_.size(); }
+    /// The comparable score (q^3 for volumes, q for 2D) of every term (element,
+    /// or corner the vertex is part of) with the vertex at x, into
+    /// out[0..term_count()): what the polish sums over.
+    void term_qualities(const Vec3& x, double* out) const {
+        const double yx = x[0] - origin_[0], yy = x[1] - origin_[1], yz = x[2] - origin_[2];
+        const double y2 = static_cast<double>(kQuadratic) * (yx * yx + yy * yy + yz * yz);
+        for (std::size_t i = 0; i < terms_.size(); ++i) {
+            const Term& e = terms_[i];
+            // Simplices without Corners keep their factor out of the term (screening compares them alone).
+            const double c = Corners ? e.c : 1.0, factor = Corners ? e.m : Dim == 3 ? 432.0 : 2.0 * 1.7320508075688772;
+            const double measure = e.alpha - (yx * e.nx + yy * e.ny + yz * e.nz);
+            const double sum_l2 = c * y2 - 2.0 * (yx * e.sx + yy * e.sy + yz * e.sz) + e.k;
+            out[i] = factor * score(measure, sum_l2);
+        }
+    }
+
     /// exact() of xs[0..m) into out[0..m) (m <= 16), vectorised across the points.
     void exact_many(const Vec3* xs, int m, double* out) const {
         double yx[16], yy[16], yz[16], y2[16];

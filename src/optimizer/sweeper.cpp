@@ -85,16 +85,23 @@ void Sweeper::polish(OptimizeReport& report) {
     if (o.polish_sweeps <= 0 || inverted_now_ > 0 || report.stop_reason.rfind("result guard", 0) == 0 ||
         o.max_iterations == 0 || o.min_improvement > 0)
         return;
-    PolishEvaluator prototype(o.metric, user_metric(o));
+    const bool fast = o.fast_path && !o.user_metric && o.metric == Metric::MeanRatio;
+    const Topology& t = p_.topology;
+    if (fast && t.only(ElementType::Tetrahedron)) return polish_with(FastPolishEvaluator<3, false>{}, report);
+    if (fast && t.dimension == 3) return polish_with(FastPolishEvaluator<3, true>{}, report);
+    if (fast && t.only(ElementType::Triangle) && p_.frame.planar) return polish_with(FastPolishEvaluator<2, false>{}, report);
+    if (fast) return polish_with(FastPolishEvaluator<2, true>{}, report);
+    polish_with(PolishEvaluator(o.metric, user_metric(o)), report);
+}
+
+template <class Evaluator>
+void Sweeper::polish_with(Evaluator prototype, OptimizeReport& report) {
+    const OptimizeOptions& o = p_.options;
     // The 1st percentile is protected: below it no element gets worse, none falls below it.
     std::vector<double> sorted(q_);
     const auto rank = static_cast<std::ptrdiff_t>(0.01 * static_cast<double>(sorted.size()));
     std::nth_element(sorted.begin(), sorted.begin() + rank, sorted.end());
     prototype.set_level(sorted.empty() ? 0.0 : sorted[static_cast<std::size_t>(rank)]);
-    const SearchParams search = p_.search;
-    // A small grid: the max-min sweeps found the region; the polish moves within it.
-    p_.search.n = 3;
-    p_.search.depth = 4;
     focus_below_ = std::numeric_limits<double>::infinity();
     offset_below_ = -std::numeric_limits<double>::infinity();  // on the surface only
     for (std::size_t v = 0; v < active_.size(); ++v) active_[v].store(p_.movable[v], std::memory_order_relaxed);
@@ -120,7 +127,6 @@ void Sweeper::polish(OptimizeReport& report) {
         if (o.progress) o.progress(sweep, rec.min_quality, rec.mean_quality);
         if (counts.moved == 0) break;
     }
-    p_.search = search;
 }
 
 template <class Evaluator>

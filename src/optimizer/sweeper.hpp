@@ -37,6 +37,8 @@ private:
     void run_with(const Evaluator& prototype, OptimizeReport& report);
     /// The polish sweeps (polish_evaluator.hpp) after the max-min sweeps.
     void polish(OptimizeReport& report);
+    template <class Evaluator>
+    void polish_with(Evaluator prototype, OptimizeReport& report);
     /// Lists each colour's due vertices for this sweep; returns how many are active.
     std::size_t select_due();
     template <class Evaluator>

@@ -30,7 +30,7 @@ inline const std::vector<Vec3>* element_normals(const Problem& p) {
 template <int D, class Evaluator>
 bool worth_moving(const Problem& p, const SearchResult<D>& r, const Evaluator& eval) {
     if constexpr (std::is_same_v<Evaluator, UntanglingEvaluator<ResultBox>>) return r.improved;  // scores, not qualities
-    if constexpr (std::is_same_v<Evaluator, PolishEvaluator>)  // scores: a gain above rounding
+    if constexpr (DescentEvaluator<Evaluator>)  // polish scores: a gain above rounding
         return r.improved && r.quality - r.start_quality > 1e-9 * std::abs(r.start_quality);
     return r.improved && (p.options.min_improvement <= 0 ||
                           eval.to_quality(r.quality) - eval.to_quality(r.start_quality) > p.options.min_improvement);
