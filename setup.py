@@ -1,6 +1,7 @@
-"""Builds the `dmo` extension module for pip: configures the CMake project
-with only the library and the bindings, builds the dmo_python target and
-copies the module into the wheel. The version is the CMake project's.
+"""Builds the `dmo` package for pip: the Python files of python/dmo and the
+extension module dmo._dmo, which it makes by configuring the CMake project
+with only the library and the bindings and building the dmo_python target.
+The version is the CMake project's.
 
 DMO_CMAKE_ARGS adds configure arguments (e.g. "-DDMO_NATIVE=ON");
 CMAKE_BUILD_PARALLEL_LEVEL sets the build jobs (default: all cores).
@@ -39,8 +40,8 @@ class CMakeBuild(build_ext):
                                f"{sys.executable}: apt-get install pybind11-dev python3-dev")
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL") or str(os.cpu_count() or 1)
         subprocess.run(["cmake", "--build", str(build), "--target", "dmo_python", "-j", jobs], check=True)
-        # The module is built into <build>/python (python/CMakeLists.txt).
-        built = build / "python" / pathlib.Path(self.get_ext_filename(ext.name)).name
+        # The module is built into <build>/python/dmo (python/CMakeLists.txt).
+        built = build / "python" / pathlib.Path(self.get_ext_filename(ext.name))
         if not built.is_file():
             raise RuntimeError(f"{built}: the CMake build made no extension module there")
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
@@ -49,5 +50,8 @@ class CMakeBuild(build_ext):
 
 
 setup(version=project_version(),
-      ext_modules=[Extension("dmo", sources=[])],
+      packages=["dmo"],
+      package_dir={"dmo": "python/dmo"},
+      package_data={"dmo": ["__init__.pyi", "py.typed"]},
+      ext_modules=[Extension("dmo._dmo", sources=[])],
       cmdclass={"build_ext": CMakeBuild})

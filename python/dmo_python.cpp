@@ -8,7 +8,7 @@
 
 namespace py = pybind11;
 
-PYBIND11_MODULE(dmo, m) {
+PYBIND11_MODULE(_dmo, m) {
     m.doc() = R"doc(Discrete Mesh Optimization: improves the worst elements of triangle, quad
 and tetrahedral meshes by moving vertices only (connectivity, vertex ids,
 element order and tags are kept). The minimum element quality never
@@ -43,6 +43,7 @@ arguments of the wrong type or unknown option names.)doc";
     for (std::size_t i = 0; i < 5; ++i) metrics[i] = dmo::metric_name(all[i]);
     m.attr("METRICS") = metrics;
 
+    dmo::python::bind_block(m);
     dmo::python::bind_mesh(m);
     dmo::python::bind_io(m);
     dmo::python::bind_quality(m);

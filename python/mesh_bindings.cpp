@@ -20,8 +20,14 @@ namespace dmo::python {
 ElementType parse_element_type(const std::string& name) {
     for (ElementType type : kElementTypes)
         if (name == element_type_name(type)) return type;
+    // meshio's and VTK's names. meshio's wedge has Gmsh's node order (its VTK
+    // readers and writers reorder VTK's wedges), the order of a dmo prism.
+    if (name == "vertex") return ElementType::Point;
+    if (name == "tetra") return ElementType::Tetrahedron;
+    if (name == "wedge") return ElementType::Prism;
     throw OptionError("unknown element type '" + name +
-                      "' (point, line, triangle, quad, tetrahedron, hexahedron, prism, pyramid)");
+                      "' (point, line, triangle, quad, tetrahedron, hexahedron, prism, pyramid, "
+                      "or meshio's and VTK's vertex, tetra, wedge)");
 }
 
 namespace {
@@ -118,16 +124,66 @@ ElementBlock to_block(const py::object& object, const std::optional<std::string>
     return block;
 }
 
+// Blocks given as meshio's `cells` are: a dict {type: array}, or a list of
+// (type, array) pairs (or objects with .type and .data, meshio's CellBlock).
+bool is_cell_pair(const py::handle& item) {
+    if (py::hasattr(item, "type") && py::hasattr(item, "data")) return true;
+    return (py::isinstance<py::tuple>(item) || py::isinstance<py::list>(item)) && py::len(item) == 2 &&
+           py::isinstance<py::str>(item[py::int_(0)]);
+}
+
+bool is_cell_list(const py::object& elements) {
+    if (py::isinstance<py::dict>(elements)) return true;
+    if (!py::isinstance<py::list>(elements) && !py::isinstance<py::tuple>(elements)) return false;
+    return py::len(elements) > 0 && is_cell_pair(elements[py::int_(0)]);
+}
+
+std::vector<std::pair<std::string, py::object>> cell_pairs(const py::object& cells) {
+    std::vector<std::pair<std::string, py::object>> out;
+    if (py::isinstance<py::dict>(cells)) {
+        for (const auto& [type, array] : cells.cast<py::dict>()) out.emplace_back(py::str(type), py::reinterpret_borrow<py::object>(array));
+        return out;
+    }
+    for (const py::handle item : cells) {
+        if (!is_cell_pair(item)) throw py::type_error("cells must all be (type, array) pairs");
+        if (py::hasattr(item, "type") && py::hasattr(item, "data"))
+            out.emplace_back(py::str(item.attr("type")), item.attr("data"));
+        else
+            out.emplace_back(py::str(item[py::int_(0)]), item[py::int_(1)]);
+    }
+    return out;
+}
+
 Mesh make_mesh(const py::object& points, const py::object& elements, const std::optional<std::string>& type) {
     Mesh mesh;
     mesh.points = to_points(points, mesh.dimension);
-    ElementBlock block = to_block(elements, type, mesh.points.size());
-    if (topological_dimension(block.type) < 2)
-        throw InputError(std::string("the elements of a mesh are triangles, quads or volume elements, not ") +
-                         element_type_name(block.type) + "s (add those with add_elements)");
-    if (topological_dimension(block.type) == 3 && mesh.dimension == 2)
-        throw InputError(std::string(volume_name(block.type)) + " need 3D points, got (n, 2)");
-    mesh.blocks.push_back(std::move(block));
+    if (is_cell_list(elements)) {
+        if (type) throw py::type_error("type must be None when the elements are given as (type, array) blocks");
+        std::size_t b = 0;
+        for (const auto& [name, array] : cell_pairs(elements)) {
+            try {
+                mesh.blocks.push_back(to_block(array, name, mesh.points.size()));
+            } catch (const InputError& e) {
+                throw InputError("block " + std::to_string(b) + " (" + name + "): " + e.what());
+            }
+            if (topological_dimension(mesh.blocks.back().type) == 3 && mesh.dimension == 2)
+                throw InputError(std::string(volume_name(mesh.blocks.back().type)) + " need 3D points, got (n, 2)");
+            ++b;
+        }
+        const bool surface_or_volume = std::any_of(mesh.blocks.begin(), mesh.blocks.end(), [](const ElementBlock& block) {
+            return topological_dimension(block.type) >= 2 && block.size() > 0;
+        });
+        if (!surface_or_volume)
+            throw InputError("a mesh needs a block of triangles, quads or volume elements (got only points or lines)");
+    } else {
+        ElementBlock block = to_block(elements, type, mesh.points.size());
+        if (topological_dimension(block.type) < 2)
+            throw InputError(std::string("the elements of a mesh are triangles, quads or volume elements, not ") +
+                             element_type_name(block.type) + "s (add those with add_elements)");
+        if (topological_dimension(block.type) == 3 && mesh.dimension == 2)
+            throw InputError(std::string(volume_name(block.type)) + " need 3D points, got (n, 2)");
+        mesh.blocks.push_back(std::move(block));
+    }
     validate(mesh, "mesh");
     return mesh;
 }
@@ -174,37 +230,80 @@ void add_elements(Mesh& mesh, const py::object& elements, const std::optional<st
     mesh.blocks.push_back(std::move(block));
 }
 
-// Data arrays as {name: array}: (n,) or (n, components), int64 for integer
-// types (uint64 for UInt64), float64 otherwise; copies.
-py::dict data_arrays(const std::vector<DataArray>& arrays) {
-    py::dict out;
-    for (const DataArray& a : arrays) {
-        const auto k = static_cast<py::ssize_t>(a.components);
-        const auto n = static_cast<py::ssize_t>(a.tuples());
-        std::vector<py::ssize_t> shape = k == 1 ? std::vector<py::ssize_t>{n} : std::vector<py::ssize_t>{n, k};
-        if (a.type == ValueType::UInt64) {
-            py::array_t<std::uint64_t> values(shape);
-            std::copy(a.integers.begin(), a.integers.end(), values.mutable_data());
-            out[py::str(a.name)] = values;
-        } else if (is_integer(a.type)) {
-            py::array_t<std::int64_t> values(shape);
-            std::copy(a.integers.begin(), a.integers.end(), values.mutable_data());
-            out[py::str(a.name)] = values;
-        } else {
-            py::array_t<double> values(shape);
-            std::copy(a.reals.begin(), a.reals.end(), values.mutable_data());
-            out[py::str(a.name)] = values;
-        }
-    }
-    return out;
-}
-
 // Vertex places as a (n, 2) int32 array of (dimension, entity tag); (0, 2) when unknown.
 py::array_t<std::int32_t> places_array(const Mesh& mesh) {
     py::array_t<std::int32_t> out({static_cast<py::ssize_t>(mesh.vertex_places.size()), py::ssize_t{2}});
     std::int32_t* data = out.mutable_data();
     for (const ModelPlace& p : mesh.vertex_places) *data++ = p.dim, *data++ = p.tag;
     return out;
+}
+
+void set_point_data(Mesh& mesh, const py::object& arrays) {
+    mesh.point_data = to_data_arrays(arrays, mesh.points.size(), "point_data");
+}
+
+void set_cell_data(Mesh& mesh, const py::object& arrays) {
+    std::size_t elements = 0;
+    for (const ElementBlock& block : mesh.blocks) elements += block.size();
+    mesh.cell_data = to_data_arrays(arrays, elements, "cell_data");
+}
+
+// 0-based point indices, each naming a point; `name` names the attribute in errors.
+std::vector<std::int32_t> point_indices(const Mesh& mesh, const py::object& object, const char* name) {
+    const py::array raw = numeric_array(object, "iu", (std::string(name) + " must be an array of point indices").c_str());
+    if (raw.ndim() != 1) throw InputError(std::string(name) + " must be a 1D array, got shape " + shape_text(raw));
+    const auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(raw);
+    std::vector<std::int32_t> out;
+    out.reserve(static_cast<std::size_t>(a.size()));
+    for (py::ssize_t i = 0; i < a.size(); ++i) {
+        const std::int64_t v = a.data()[i];
+        if (v < 0 || v >= static_cast<std::int64_t>(mesh.points.size()))
+            throw InputError(std::string(name) + " refers to point " + std::to_string(v) + ", but there are " +
+                             std::to_string(mesh.points.size()) + " points (indices are 0-based)");
+        out.push_back(static_cast<std::int32_t>(v));
+    }
+    return out;
+}
+
+py::array_t<std::int32_t> int32_array(const std::vector<std::int32_t>& values) {
+    py::array_t<std::int32_t> out(static_cast<py::ssize_t>(values.size()));
+    std::copy(values.begin(), values.end(), out.mutable_data());
+    return out;
+}
+
+py::object point_ids(const Mesh& mesh) {
+    if (mesh.point_ids.empty()) return py::none();
+    py::array_t<std::int64_t> out(static_cast<py::ssize_t>(mesh.point_ids.size()));
+    std::copy(mesh.point_ids.begin(), mesh.point_ids.end(), out.mutable_data());
+    return out;
+}
+
+void set_point_ids(Mesh& mesh, const py::object& object) {
+    if (object.is_none()) {
+        mesh.point_ids.clear();
+        return;
+    }
+    const py::array raw = numeric_array(object, "iu", "point_ids must be an array of integers or None");
+    if (raw.ndim() != 1 || static_cast<std::size_t>(raw.shape(0)) != mesh.points.size())
+        throw InputError("point_ids must have one id per point (" + std::to_string(mesh.points.size()) + ")");
+    const auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(raw);
+    mesh.point_ids.assign(a.data(), a.data() + a.size());
+}
+
+py::dict passthrough(const Mesh& mesh) {
+    py::dict out;
+    for (const auto& [key, text] : mesh.passthrough) out[py::str(key)] = py::str(text);
+    return out;
+}
+
+void set_passthrough(Mesh& mesh, const py::dict& sections) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [key, text] : sections) {
+        if (!py::isinstance<py::str>(key) || !py::isinstance<py::str>(text))
+            throw py::type_error("passthrough must be a dict {str: str}");
+        out.emplace_back(py::str(key), py::str(text));
+    }
+    mesh.passthrough = std::move(out);
 }
 
 std::vector<std::string> element_types(const Mesh& mesh) {
@@ -231,7 +330,10 @@ void bind_mesh(py::module_& m) {
 Mesh(points, elements, type=None)
 
 points: (n, 3) or (n, 2) array of floats (2D points get z = 0).
-elements: (m, k) array of 0-based point indices; k = 3 are triangles, k = 5
+elements: (m, k) array of 0-based point indices, or several blocks as
+meshio's cells: a list of (type, array) pairs or a dict {type: array}
+(`type` is then None; types may be meshio's names: vertex, tetra, wedge).
+For one array, k = 3 are triangles, k = 5
 pyramids, k = 6 prisms, k = 8 hexahedra, k = 4 quads or tetrahedra, which
 `type` ("quad" or "tetrahedron") must then say. `type` may name any kind:
 "triangle", "quad", "tetrahedron", "hexahedron", "prism", "pyramid".
@@ -253,13 +355,25 @@ of range or wrong shapes, TypeError for non-numeric arrays.)doc")
              "or volume elements of another kind (lower-dimensional elements are kept and act as "
              "constraints). k = 1 points, 2 lines, 3 triangles, 5 pyramids, 6 prisms, 8 hexahedra; "
              "k = 4 needs `type`.")
-        .def_property_readonly("point_data", [](const Mesh& mesh) { return data_arrays(mesh.point_data); },
-                               "Point data arrays read from the file, {name: array} with one row per point "
-                               "(copies). They are written back with the mesh; moving points does not "
-                               "re-interpolate them.")
-        .def_property_readonly("cell_data", [](const Mesh& mesh) { return data_arrays(mesh.cell_data); },
-                               "Cell data arrays read from the file, {name: array} with one row per element "
-                               "over all blocks in file order (copies).")
+        .def_property_readonly("blocks", &block_views,
+                               "The element blocks in file order, as dmo.Block views (type, elements, ref, entity, ids).")
+        .def_property("point_data", [](const Mesh& mesh) { return data_arrays(mesh.point_data); }, &set_point_data,
+                      "Point data arrays, {name: array} with one row per point, in each array's own dtype "
+                      "(copies: assign a whole dict to change them; bool is kept as uint8, (n, a, b) arrays as "
+                      "(n, a*b)). They are written back with the mesh; moving points does not re-interpolate them.")
+        .def_property("cell_data", [](const Mesh& mesh) { return data_arrays(mesh.cell_data); }, &set_cell_data,
+                      "Cell data arrays, {name: array} with one row per element over all blocks in file order "
+                      "(copies: assign a whole dict to change them).")
+        .def_property("point_ids", &point_ids, &set_point_ids,
+                      "The file's vertex ids (Gmsh node tags) as an int64 array, or None (1..n in order).")
+        .def_property(
+            "required_vertices", [](const Mesh& mesh) { return int32_array(mesh.required_vertices); },
+            [](Mesh& mesh, const py::object& v) { mesh.required_vertices = point_indices(mesh, v, "required_vertices"); },
+            "0-based indices of the vertices that never move (Medit's RequiredVertices; written back to .mesh "
+            "files). dmo.optimize's `fixed` adds to them for one call.")
+        .def_property("passthrough", &passthrough, &set_passthrough,
+                      "Sections a format keeps verbatim for writing back, {key: text}, e.g. "
+                      "{'gmsh:PhysicalNames': '1\\n3 1 \"volume\"\\n'} (Gmsh's physical names).")
         .def_property_readonly("vertex_places", &places_array,
                                "Where each point lies on the geometric model, as read from a Gmsh 4.1 file "
                                "with $Entities: a new (n, 2) int32 array of (dimension, entity tag), dimension "

@@ -1,64 +1,21 @@
 // dmo.optimize: runs the optimiser without the GIL and returns its report as
-// plain Python data (dicts and lists, easy to log or dump as JSON).
+// plain Python data (report_dict.cpp).
+#include <optional>
 #include <string>
 #include <utility>
+#include <vector>
+
+#include <pybind11/numpy.h>
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "dmo/error.hpp"
 #include "dmo/optimize.hpp"
 
 namespace dmo::python {
 namespace {
-
-py::dict sweep_dict(const SweepRecord& r) {
-    py::dict d;
-    d["sweep"] = r.sweep;
-    d["min_quality"] = r.min_quality;
-    d["mean_quality"] = r.mean_quality;
-    d["updates"] = r.updates;
-    d["moved"] = r.moved;
-    d["max_relative_move"] = r.max_relative_move;
-    d["seconds"] = r.seconds;
-    return d;
-}
-
-py::dict vertices_dict(const VertexCounts& v) {
-    py::dict d;
-    d["interior"] = v.interior;
-    d["boundary_sliding"] = v.boundary_sliding;
-    d["surface"] = v.surface;
-    d["feature"] = v.feature;
-    d["fixed"] = v.fixed;
-    d["corners"] = v.corners;
-    d["non_manifold"] = v.non_manifold;
-    d["user_fixed"] = v.user_fixed;
-    return d;
-}
-
-py::dict report_dict(const OptimizeReport& r) {
-    py::dict phases;  // insertion-ordered: the phases in the order they ran
-    for (const auto& [name, seconds] : r.setup_phases) phases[py::str(name)] = seconds;
-    py::list history;
-    for (const SweepRecord& sweep : r.history) history.append(sweep_dict(sweep));
-    py::dict d;
-    d["iterations"] = r.iterations;
-    d["vertex_updates"] = r.vertex_updates;
-    d["seconds"] = r.seconds;
-    d["setup_seconds"] = r.setup_seconds;
-    d["setup_phases"] = phases;
-    d["colors"] = r.colors;
-    d["threads"] = r.threads;
-    d["stop_reason"] = r.stop_reason;
-    d["vertices"] = vertices_dict(r.vertices);
-    d["inverted_before"] = r.inverted_before;
-    d["inverted_after"] = r.inverted_after;
-    d["inverted_elements"] = py::cast(r.inverted_elements);  // 0-based, input order
-    d["history"] = history;
-    d["warnings"] = py::cast(r.warnings);
-    return d;
-}
 
 OptimizeOptions resolve(const py::object& options, const py::kwargs& kwargs) {
     OptimizeOptions base;
@@ -71,7 +28,27 @@ OptimizeOptions resolve(const py::object& options, const py::kwargs& kwargs) {
     return with_options(base, kwargs);
 }
 
-py::dict optimize_mesh(Mesh& mesh, const py::object& options, const py::kwargs& kwargs) {
+// The vertices `fixed` marks (a boolean array, one per point) added to
+// those the mesh already requires, as a sorted list without repeats.
+std::vector<std::int32_t> with_fixed(const Mesh& mesh, const py::object& fixed) {
+    const py::array raw = py::array::ensure(fixed);
+    if (!raw || raw.dtype().kind() != 'b')
+        throw py::type_error("fixed must be a boolean array with one value per point (got " +
+                             std::string(py::str(py::type::of(fixed).attr("__name__"))) + ")");
+    if (raw.ndim() != 1 || static_cast<std::size_t>(raw.shape(0)) != mesh.points.size())
+        throw InputError("fixed must have one value per point (" + std::to_string(mesh.points.size()) + "), got shape " +
+                         std::string(py::str(raw.attr("shape"))));
+    const auto mask = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(raw);
+    std::vector<char> keep(mesh.points.size(), 0);
+    for (std::int32_t v : mesh.required_vertices) keep[static_cast<std::size_t>(v)] = 1;
+    for (std::size_t v = 0; v < keep.size(); ++v) keep[v] = keep[v] || mask.data()[v];
+    std::vector<std::int32_t> out;
+    for (std::size_t v = 0; v < keep.size(); ++v)
+        if (keep[v]) out.push_back(static_cast<std::int32_t>(v));
+    return out;
+}
+
+py::dict optimize_mesh(Mesh& mesh, const py::object& options, const py::object& fixed, const py::kwargs& kwargs) {
     OptimizeOptions o = resolve(options, kwargs);
     // Between sweeps, with the GIL: the caller's callback, then Ctrl-C. Either
     // may raise; the exception leaves optimize before it writes the positions
@@ -81,13 +58,22 @@ py::dict optimize_mesh(Mesh& mesh, const py::object& options, const py::kwargs& 
         py::gil_scoped_acquire gil;
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     };
-    OptimizeReport report;
-    {
+    // `fixed` holds its vertices for this call only: the mesh's own list is restored after it.
+    std::vector<std::int32_t> required = mesh.required_vertices;
+    if (!fixed.is_none()) required = with_fixed(mesh, fixed);
+    std::swap(required, mesh.required_vertices);
+    const MeshFrame frame = detect_frame(mesh);
+    std::optional<OptimizeRun> run;
+    try {
         // Other Python threads run meanwhile; they must not change this mesh.
         py::gil_scoped_release release;
-        report = dmo::optimize(mesh, o).report;
+        run = run_optimize(mesh, frame, o);
+    } catch (...) {
+        std::swap(required, mesh.required_vertices);
+        throw;
     }
-    return report_dict(report);
+    std::swap(required, mesh.required_vertices);
+    return report_dict(mesh, frame, o, *run);
 }
 
 }  // namespace
@@ -96,7 +82,7 @@ void bind_optimize(py::module_& m) {
     // The docstring ends with the keyword arguments, from the option table; pybind11 keeps its pointer.
     static const std::string doc = std::string(R"doc(Moves the points of `mesh` in place to raise its minimum element quality.
 
-optimize(mesh, options=None, **values): `options` is a dmo.OptimizeOptions or
+optimize(mesh, options=None, *, fixed=None, **values): `options` is a dmo.OptimizeOptions or
 a dict, and keyword arguments override its fields, e.g.
 optimize(mesh, boundary="fixed", threads=1). Connectivity, element order and
 tags are kept; the minimum quality never decreases, the number of inverted
@@ -111,8 +97,16 @@ corners, non_manifold, user_fixed), inverted_before, inverted_after,
 inverted_elements (0-based indices, in input order, of the elements still
 inverted), history
 (one dict per sweep: sweep, min_quality, mean_quality, updates, moved,
-max_relative_move, seconds) and warnings.)doc") + "\n\n" + options_doc();
-    m.def("optimize", &optimize_mesh, py::arg("mesh"), py::arg("options") = py::none(), doc.c_str());
+max_relative_move, seconds), warnings, and what the command line's JSON
+report measures: element_type, element_counts ({kind: count}),
+metric_definition, before and after (as dmo.quality_stats gives them, after
+as dmo.quality measures the output), inverted (before, after, untangled,
+remaining_elements: the file ids of the elements still inverted), geometry
+(hausdorff, hausdorff_relative, mean_distance_relative,
+max_vertex_move_relative, bounding_box_diagonal, and relative_volume where
+the mesh encloses a volume or area) and options (OptimizeOptions.to_dict()).)doc") + "\n\n" + options_doc();
+    m.def("optimize", &optimize_mesh, py::arg("mesh"), py::arg("options") = py::none(), py::kw_only(),
+          py::arg("fixed") = py::none(), doc.c_str());
 }
 
 }  // namespace dmo::python

@@ -82,6 +82,18 @@ std::string joined_names() {
     return s;
 }
 
+// "int", "float", "bool" or "str": what option `name` takes, from the table.
+std::string expected_type(const std::string& name) {
+    for (const OptionSpec& spec : kOptions)
+        if (spec.name == name) switch (spec.type) {
+                case OptionType::Integer: return "an int";
+                case OptionType::Real: return "a float";
+                case OptionType::Flag: return "a bool";
+                case OptionType::Text: return "a str";
+            }
+    return "?";
+}
+
 py::dict to_dict(const py::object& self) {
     py::dict out;
     for (const std::string& name : option_names())
@@ -124,6 +136,8 @@ void bind_fields(py::class_<Options>& cls) {
 
 }  // namespace
 
+py::dict options_dict(const OptimizeOptions& options) { return to_dict(py::cast(options)); }
+
 std::string options_doc() {
     std::string s = "Keyword arguments (the fields of dmo.OptimizeOptions; dmo.OPTIONS describes them):";
     for (const OptionSpec& spec : kOptions)
@@ -141,7 +155,15 @@ OptimizeOptions with_options(const OptimizeOptions& base, const py::dict& values
         const auto& names = option_names();
         if (std::find(names.begin(), names.end(), name) == names.end())
             throw py::type_error("unknown option '" + name + "' (options: " + joined_names() + ")");
-        py::setattr(target, key, value);
+        try {
+            py::setattr(target, key, value);
+        } catch (py::error_already_set& e) {
+            // pybind11's "incompatible function arguments" does not say which option.
+            if (!e.matches(PyExc_TypeError) || name == "progress") throw;
+            throw py::type_error("option '" + name + "' must be " + expected_type(name) + ", got " +
+                                 std::string(py::str(py::type::of(value).attr("__name__"))) + " " +
+                                 std::string(py::repr(value)));
+        }
     }
     return target.cast<OptimizeOptions>();
 }

@@ -37,8 +37,12 @@ py::array_t<double> quality(const Mesh& mesh, const std::string& metric) {
 
 py::dict quality_stats(const Mesh& mesh, const std::string& metric, int bins) {
     if (bins < 1) throw OptionError("bins must be at least 1 (got " + std::to_string(bins) + ")");
-    const std::vector<double> q = qualities(mesh, metric);
-    const QualityStats s = summarize(q, bins);
+    return stats_dict(summarize(qualities(mesh, metric), bins));
+}
+
+}  // namespace
+
+py::dict stats_dict(const QualityStats& s) {
     py::dict percentiles;
     for (const auto& [p, value] : s.percentiles) percentiles[py::int_(p)] = value;
     py::list histogram;
@@ -53,8 +57,6 @@ py::dict quality_stats(const Mesh& mesh, const std::string& metric, int bins) {
     out["histogram"] = histogram;
     return out;
 }
-
-}  // namespace
 
 void bind_quality(py::module_& m) {
     m.def("quality", &quality, py::arg("mesh"), py::arg("metric") = "mean_ratio",

@@ -15,7 +15,7 @@ if(DMO_BUILD_APPS)
   # With the Python module, the CLI is also checked against the option table (dmo.OPTIONS).
   set(DMO_CLI_TEST_PYTHON "")
   if(TARGET dmo_python)
-    set(DMO_CLI_TEST_PYTHON $<TARGET_FILE_DIR:dmo_python>)
+    set(DMO_CLI_TEST_PYTHON $<TARGET_FILE_DIR:dmo_python>/..)
   endif()
   add_test(NAME cli_end_to_end
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:dmo_cli> ${PROJECT_SOURCE_DIR} ${DMO_CLI_TEST_PYTHON})
@@ -38,7 +38,7 @@ endif()
 # Python bindings (python/): run with the interpreter the module was built for.
 if(TARGET dmo_python)
   add_test(NAME python_bindings
-           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=$<TARGET_FILE_DIR:dmo_python>
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=$<TARGET_FILE_DIR:dmo_python>/..
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_bindings.py)
   set_tests_properties(python_bindings PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()

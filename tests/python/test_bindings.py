@@ -3,8 +3,9 @@
 
 Run with the module's build folder on the import path, e.g.
     PYTHONPATH=build/ci/python python3 tests/python/test_bindings.py
-(ctest does this: the `python_bindings` test). Exit status 77: skipped
-because numpy is missing.
+(ctest does this: the `python_bindings` test), with the tests of
+test_api.py and test_meshio.py. Exit status 77: skipped because numpy is
+missing.
 """
 import copy
 import os
@@ -156,8 +157,11 @@ class MeshTest(unittest.TestCase):
                 dmo.Mesh(points[:, :2], np.arange(k).reshape(1, k))
         with self.assertRaisesRegex(ValueError, "1 to 6 or 8 columns"):
             dmo.Mesh(points, np.arange(7).reshape(1, 7))
+        # meshio's and VTK's names: wedge is a prism in meshio's (= Gmsh's) node order.
+        self.assertTrue(np.array_equal(mesh.elements("wedge"), prisms))
+        self.assertTrue(np.array_equal(mesh.elements("tetra"), mesh.elements("tetrahedron")))
         with self.assertRaisesRegex(ValueError, "hexahedron, prism, pyramid"):
-            mesh.elements("wedge")
+            mesh.elements("wedge6")
 
     def test_volume_kinds_measured_and_optimised_together(self):
         points, hexes, prisms, pyramids, mesh = volume_mesh()
@@ -513,6 +517,14 @@ class IoTest(unittest.TestCase):
             with self.assertRaises(ValueError):
                 dmo.write(grid, os.path.join(tmp, "x.msh"), msh_version="3.0")
             self.assertEqual(sorted(os.listdir(tmp)), ["garbage.off"])  # atomic: no partial files
+
+
+def load_tests(loader, tests, pattern):
+    """The other test files of this folder run with this one (the python_bindings test)."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    for name in ("test_api", "test_meshio"):
+        tests.addTests(loader.loadTestsFromName(name))
+    return tests
 
 
 if __name__ == "__main__":
