@@ -250,6 +250,7 @@ void set_cell_data(Mesh& mesh, const py::object& arrays) {
 
 // 0-based point indices, each naming a point; `name` names the attribute in errors.
 std::vector<std::int32_t> point_indices(const Mesh& mesh, const py::object& object, const char* name) {
+    if (const py::array empty = py::array::ensure(object); empty && empty.ndim() == 1 && empty.size() == 0) return {};
     const py::array raw = numeric_array(object, "iu", (std::string(name) + " must be an array of point indices").c_str());
     if (raw.ndim() != 1) throw InputError(std::string(name) + " must be a 1D array, got shape " + shape_text(raw));
     const auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(raw);

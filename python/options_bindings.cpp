@@ -82,7 +82,7 @@ std::string joined_names() {
     return s;
 }
 
-// "int", "float", "bool" or "str": what option `name` takes, from the table.
+// "an int", "a float", "a bool" or "a str": what option `name` takes, from the table.
 std::string expected_type(const std::string& name) {
     for (const OptionSpec& spec : kOptions)
         if (spec.name == name) switch (spec.type) {

@@ -132,6 +132,9 @@ class DataTest(unittest.TestCase):
         self.assertTrue(np.array_equal(mesh.required_vertices, [4]))
         with self.assertRaisesRegex(ValueError, "required_vertices refers to point 9"):
             mesh.required_vertices = [9]
+        mesh.required_vertices = []
+        self.assertEqual(len(mesh.required_vertices), 0)
+        mesh.required_vertices = [4]
         mesh.passthrough = {"gmsh:PhysicalNames": '1\n2 1 "plate"\n'}
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "ids.msh")
