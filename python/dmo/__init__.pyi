@@ -94,6 +94,7 @@ class OptimizeOptions:
     min_improvement: float
     focus: float
     max_recenters: int
+    polish_sweeps: int
     feature_angle: float
     surface_tolerance: float
     surface_tolerance_diagonal: float
