@@ -32,6 +32,10 @@ if(DMO_BUILD_APPS)
     add_test(NAME io_data_arrays_cli
              COMMAND ${DMO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/io/data_arrays_cli_check.py $<TARGET_FILE:dmo_cli>)
     set_tests_properties(io_data_arrays_cli PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+    # --plot: SVG and HTML reports (rendered in headless Chromium where it is installed; 77 = skipped).
+    add_test(NAME cli_plots
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_test.sh $<TARGET_FILE:dmo_cli> ${PROJECT_SOURCE_DIR} ${DMO_PYTHON3})
+    set_tests_properties(cli_plots PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
   endif()
 endif()
 

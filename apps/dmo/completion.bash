@@ -34,7 +34,7 @@ _dmo() {
             compopt -o nospace 2>/dev/null
             mapfile -t COMPREPLY < <(compgen -W "plane: sphere: cylinder:" -- "$cur")
             return ;;
-        -o | --output | --report) _dmo_files "$cur"; return ;;
+        -o | --output | --report | --plot) _dmo_files "$cur"; return ;;
         --iterations | --grid | --depth | --tolerance | --stall-sweeps | --min-improvement | --focus | \
             --max-recenters | --feature-angle | --surface-tolerance | --surface-tolerance-diagonal | \
             --boundary-tolerance | --boundary-tolerance-diagonal | --min-feature-edges | --threads | \
@@ -49,8 +49,8 @@ _dmo() {
                   --min-improvement --focus --max-recenters --feature-angle --surface --surface-tolerance
                   --surface-tolerance-diagonal --boundary-offset --hausdorff --boundary-tolerance
                   --boundary-tolerance-diagonal --min-feature-edges --threads --format $output --report
-                  --histogram -q --quiet -h --help" ;;
-        quality) opts="--metric --json --histogram --worst --format -h --help" ;;
+                  --histogram --plot -q --quiet -h --help" ;;
+        quality) opts="--metric --json --histogram --worst --plot --format -h --help" ;;
         convert) opts="--format $output -h --help" ;;
         *)
             mapfile -t COMPREPLY < <(compgen -W "optimize quality convert --version -h --help" -- "$cur")

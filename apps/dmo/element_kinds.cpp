@@ -72,6 +72,13 @@ nlohmann::json element_counts_json(const Mesh& mesh, const MeshFrame& frame) {
     return j;
 }
 
+NonPositiveElements non_positive_elements(const Mesh& mesh, const MeshFrame& frame, std::span<const double> q) {
+    NonPositiveElements out;
+    for (std::size_t e = 0; e < q.size(); ++e)
+        if (!(q[e] > 0)) out.indices.push_back(e), out.ids.push_back(optimised_element_label(mesh, frame, e).id);
+    return out;
+}
+
 nlohmann::json element_json(const Mesh& mesh, const MeshFrame& frame, std::size_t index) {
     const ElementLabel l = optimised_element_label(mesh, frame, index);
     nlohmann::json j = {{"element", index + 1}, {"kind", element_type_name(l.type)}, {"id", l.id}};

@@ -1,7 +1,9 @@
 #pragma once
 // The CLI's view of a mesh's element kinds: counts, per-kind statistics and
 // element names (kind, file id, tag) for messages and reports.
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,12 @@ std::vector<std::pair<ElementType, QualityStats>> stats_per_kind(const Mesh& mes
 std::optional<DihedralRange> dihedral_angles(const Mesh& mesh, const MeshFrame& frame);
 /// {"kind": count, ...} of the optimised kinds.
 nlohmann::json element_counts_json(const Mesh& mesh, const MeshFrame& frame);
+/// The optimised elements whose quality is not positive (inverted, or NaN), in element order.
+struct NonPositiveElements {
+    std::vector<std::size_t> indices;  ///< optimised element indices
+    std::vector<std::int64_t> ids;     ///< their file ids (Gmsh element tags, else 1-based places in the file)
+};
+NonPositiveElements non_positive_elements(const Mesh& mesh, const MeshFrame& frame, std::span<const double> q);
 /// Optimised element `index` as {"element": index + 1, "kind", "id", "tag"?}.
 nlohmann::json element_json(const Mesh& mesh, const MeshFrame& frame, std::size_t index);
 

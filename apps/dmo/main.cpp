@@ -28,11 +28,14 @@
 #include "dmo/given_surface.hpp"
 #include "allocator.hpp"
 #include "element_kinds.hpp"
+#include "paths.hpp"
+#include "plot_output.hpp"
 #include "report_json.hpp"
 #include "suggest.hpp"
 
 namespace {
 
+constexpr std::size_t kPlotRows = 20, kPlotRowsMax = 200;  ///< rows of the plots' worst-elements table: default, most
 constexpr int kExitInternal = 1, kExitUsage = 2, kExitInput = 3, kExitOutput = 4, kExitInverted = 5;
 
 const char* kExitCodes =
@@ -63,11 +66,7 @@ void check_histogram(int bins) {
     if (bins < 0 || bins > 10000) throw dmo::OptionError("--histogram must be within [0, 10000] (got " + std::to_string(bins) + ")");
 }
 
-bool same_file(const std::string& a, const std::string& b) {
-    std::error_code ec;
-    if (std::filesystem::equivalent(a, b, ec)) return true;
-    return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
-}
+using dmo::cli::same_file;
 
 void refuse_overwrite(const IoArgs& io) {
     if (same_file(io.input, io.output))
@@ -111,7 +110,7 @@ struct OptimizeArgs {
     IoArgs io;
     dmo::OptimizeOptions options;  ///< the numbers and flags, set by their options in the option table
     std::string boundary{dmo::option_spec("boundary").text}, metric{dmo::option_spec("metric").text},
-        surface{dmo::option_spec("surface").text}, report;
+        surface{dmo::option_spec("surface").text}, report, plot;
     int histogram = 10;
     bool quiet = false;
 };
@@ -165,15 +164,7 @@ void check_report_path(const OptimizeArgs& a) {
         throw dmo::OptionError("--report '" + a.report + "' is the input file; dmo never overwrites its input");
     if (a.io.output != "-" && same_file(a.report, a.io.output))
         throw dmo::OptionError("--report '" + a.report + "' is also the output mesh (-o)");
-    std::error_code ec;
-    if (std::filesystem::is_directory(a.report, ec))
-        throw dmo::OptionError("--report '" + a.report + "' is a directory");
-    const std::filesystem::path parent = std::filesystem::path(a.report).parent_path();
-    const std::string dir = parent.empty() ? "." : parent.string();
-    if (!std::filesystem::is_directory(dir, ec))
-        throw dmo::OptionError("--report '" + a.report + "': directory '" + dir + "' does not exist");
-    if (access(dir.c_str(), W_OK | X_OK) != 0)
-        throw dmo::OptionError("--report '" + a.report + "': directory '" + dir + "' is not writable");
+    dmo::cli::check_writable_file("--report", a.report);
 }
 
 char** g_argv = nullptr;  ///< main's arguments (the large-page restart repeats them)
@@ -203,6 +194,7 @@ int run_optimize(const OptimizeArgs& a) {
     check_ranges(a.options);
     check_histogram(a.histogram);
     check_report_path(a);
+    if (!a.plot.empty()) dmo::cli::check_plot_path(a.plot, a.io.input, {a.io.output, a.report});
     dmo::output_format(a.io.output, dmo::parse_format(a.io.output_format));  // before the work, not after it
     dmo::cli::use_large_pages(g_argv);
     dmo::Mesh mesh = read_input(a.io, a.options.threads);
@@ -284,10 +276,7 @@ int run_optimize(const OptimizeArgs& a) {
     }
     // What the output holds (surfaces: measured on the output, which the optimizer's own measure against
     // the input's orientation may not match in the last folded elements): the summary, list and exit status agree.
-    std::vector<std::size_t> remaining;  // optimised element indices
-    std::vector<std::int64_t> ids;       // their file ids
-    for (std::size_t e = 0; e < q_after.size(); ++e)
-        if (!(q_after[e] > 0)) remaining.push_back(e), ids.push_back(dmo::optimised_element_label(mesh, frame, e).id);
+    const auto [remaining, ids] = dmo::cli::non_positive_elements(mesh, frame, q_after);
     if (before.inverted > 0 || !ids.empty()) {
         if (!a.quiet || !ids.empty())
             fmt::print(stderr, "{}: {} of {} inverted elements untangled", a.io.input,
@@ -353,6 +342,18 @@ int run_optimize(const OptimizeArgs& a) {
             dmo::write_text_atomically(a.report, text);
         }
     }
+    if (!a.plot.empty()) {
+        dmo::cli::PlotData plot;
+        plot.title = "dmo optimize: " + a.io.input;
+        plot.metric = dmo::metric_name(o.metric);
+        plot.elements = dmo::cli::element_count_text(mesh, frame);
+        plot.history = r.history;
+        plot.worst = dmo::cli::worst_elements(mesh, frame, q_after, result.quality_before, kPlotRows);
+        plot.worst_total = plot.worst.size();
+        plot.series = {{"before", result.quality_before}, {"after", q_after}};
+        dmo::cli::write_plot(a.plot, plot, {mesh, frame, q_after, input_points, result.quality_before});
+        if (!a.quiet) fmt::print(a.io.output == "-" || a.report == "-" ? stderr : stdout, "wrote {}\n", a.plot);
+    }
     return ids.empty() ? 0 : kExitInverted;
 }
 
@@ -361,7 +362,7 @@ int run_optimize(const OptimizeArgs& a) {
 namespace {
 
 struct QualityArgs {
-    std::string input, format = "auto", metric = "mean_ratio";
+    std::string input, format = "auto", metric = "mean_ratio", plot;
     bool json = false;
     int histogram = 10, worst = 0;
 };
@@ -369,6 +370,7 @@ struct QualityArgs {
 int run_quality(const QualityArgs& a) {
     check_histogram(a.histogram);
     if (a.worst < 0) throw dmo::OptionError("--worst must not be negative (got " + std::to_string(a.worst) + ")");
+    if (!a.plot.empty()) dmo::cli::check_plot_path(a.plot, a.input);
     const dmo::Mesh mesh = dmo::read_mesh(a.input, dmo::parse_format(a.format));
     const dmo::Metric metric = dmo::parse_metric(a.metric);
     const dmo::MeshFrame frame = dmo::detect_frame(mesh);
@@ -379,6 +381,17 @@ int run_quality(const QualityArgs& a) {
     const std::size_t worst = std::min(order.size(), static_cast<std::size_t>(std::max(a.worst, 0)));
     std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(worst), order.end(),
                       [&](std::size_t i, std::size_t j) { return q[i] < q[j] || (q[i] == q[j] && i < j); });
+    if (!a.plot.empty()) {
+        dmo::cli::PlotData plot;
+        plot.title = "dmo quality: " + a.input;
+        plot.metric = dmo::metric_name(metric);
+        plot.elements = dmo::cli::element_count_text(mesh, frame);
+        const std::size_t rows = a.worst > 0 ? static_cast<std::size_t>(a.worst) : kPlotRows;
+        plot.worst = dmo::cli::worst_elements(mesh, frame, q, {}, std::min(rows, kPlotRowsMax));
+        plot.worst_total = std::min(rows, q.size());
+        plot.series = {{"current", q}};
+        dmo::cli::write_plot(a.plot, plot, {mesh, frame, q});
+    }
     if (a.json) {
         nlohmann::json j = dmo::cli::to_json(s);
         j["input"] = a.input;
@@ -400,6 +413,7 @@ int run_quality(const QualityArgs& a) {
             list.push_back(entry);
         }
         j["worst"] = list;
+        j["inverted_elements"] = dmo::cli::non_positive_elements(mesh, frame, q).ids;  // as the optimize report's inverted.remaining_elements
         fmt::print("{}\n", j.dump(2));
         return 0;
     }
@@ -413,6 +427,7 @@ int run_quality(const QualityArgs& a) {
         fmt::print("dihedral angles: min {:.2f}  max {:.2f} degrees\n", angles->min_deg, angles->max_deg);
     for (std::size_t i = 0; i < worst; ++i)
         fmt::print("  {:<28} quality {:.6f}\n", dmo::cli::element_name(mesh, frame, order[i]), q[order[i]]);
+    if (!a.plot.empty()) fmt::print("wrote {}\n", a.plot);
     return 0;
 }
 
@@ -441,6 +456,7 @@ int main(int argc, char** argv) {
     add_output_options(optimize, opt.io);
     optimize->add_option("--report", opt.report, "Write a JSON report to this file (- = standard output)");
     optimize->add_option("--histogram", opt.histogram, "Histogram bins in the report (default 10)");
+    optimize->add_option("--plot", opt.plot, "Write quality plots: FILE.svg, or FILE.html with a 3D view of the worst region");
     optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing but errors");
 
     QualityArgs qa;
@@ -450,6 +466,7 @@ int main(int argc, char** argv) {
     quality->add_flag("--json", qa.json, "Print JSON");
     quality->add_option("--histogram", qa.histogram, "Histogram bins (default 10)");
     quality->add_option("--worst", qa.worst, "List the N worst elements (1-based ids)");
+    quality->add_option("--plot", qa.plot, "Write quality plots: FILE.svg, or FILE.html with a 3D view of the worst region");
     quality->add_option("--format", qa.format, "Input format (default: from the extension and content)");
 
     IoArgs conv;

@@ -250,6 +250,15 @@ printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n-0.5 -0.5 0\n3 0 1 2\n3 0 2 3\n' >"$T/s
 check folded-stuck 5 "$DMO" optimize "$T/stuck.off" -o "$T/stuck_out.off" --boundary fixed
 grep -q "remain" "$T/err.txt" || { echo "FAIL folded-stuck: remaining elements not listed"; fails=$((fails + 1)); }
 [ -e "$T/stuck_out.off" ] || { echo "FAIL folded-stuck: no output"; fails=$((fails + 1)); }
+# dmo quality --json names the inverted elements as the report does those that remain.
+"$DMO" optimize "$T/stuck.off" -o "$T/stuck_out2.off" --boundary fixed -q --report "$T/stuck.json" 2>/dev/null
+"$DMO" quality "$T/stuck_out2.off" --json >"$T/stuck_quality.json"
+python3 -c "
+import json, sys
+r, q = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert q['inverted'] == len(q['inverted_elements']) > 0, q
+assert q['inverted_elements'] == r['inverted']['remaining_elements'], (q['inverted_elements'], r['inverted'])
+" "$T/stuck.json" "$T/stuck_quality.json" && echo "ok   quality-inverted-elements" || { echo "FAIL quality-inverted-elements"; fails=$((fails + 1)); }
 
 # Outputs that are not regular files are written in place: standard output,
 # a named pipe (stays a pipe), a symbolic link (stays a link, its target written).
