@@ -74,6 +74,35 @@ with open(sys.argv[1], "w") as f:
     f.writelines(f"{len(c)} {' '.join(map(str, c))}\n" for c in faces)
 PY
 check quality-fan-html 0 "$DMO" quality "$T/fan.off" --plot "$T/fan.html"
+# Hexahedra (a jittered 4x4x4 block) and a quad surface in 3D (a cylinder): the other element kinds.
+"$PYTHON" - "$T/hex.vtk" "$T/quads.off" <<'PY'
+import math, random, sys
+random.seed(5)
+n = 5
+idx = lambda i, j, k: i + n * (j + n * k)
+jitter = lambda i: 0.0 if i in (0, n - 1) else random.uniform(-0.25, 0.25)
+pts = [(i + jitter(i), j + jitter(j), k + jitter(k)) for k in range(n) for j in range(n) for i in range(n)]
+hexes = [(idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k), idx(i, j + 1, k),
+          idx(i, j, k + 1), idx(i + 1, j, k + 1), idx(i + 1, j + 1, k + 1), idx(i, j + 1, k + 1))
+         for k in range(n - 1) for j in range(n - 1) for i in range(n - 1)]
+with open(sys.argv[1], "w") as f:
+    f.write(f"# vtk DataFile Version 3.0\nhexes\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS {len(pts)} double\n")
+    f.writelines(f"{x} {y} {z}\n" for x, y, z in pts)
+    f.write(f"CELLS {len(hexes)} {9 * len(hexes)}\n")
+    f.writelines("8 " + " ".join(map(str, h)) + "\n" for h in hexes)
+    f.write(f"CELL_TYPES {len(hexes)}\n" + "12\n" * len(hexes))
+around, rows = 24, 10
+pts = [(math.cos(2 * math.pi * (a + 0.3 * random.random()) / around), math.sin(2 * math.pi * a / around), h + 0.3 * random.random())
+       for h in range(rows + 1) for a in range(around)]
+quads = [(h * around + a, h * around + (a + 1) % around, (h + 1) * around + (a + 1) % around, (h + 1) * around + a)
+         for h in range(rows) for a in range(around)]
+with open(sys.argv[2], "w") as f:
+    f.write(f"OFF\n{len(pts)} {len(quads)} 0\n")
+    f.writelines(f"{x:.9f} {y:.9f} {z:.9f}\n" for x, y, z in pts)
+    f.writelines("4 " + " ".join(map(str, q)) + "\n" for q in quads)
+PY
+check quality-hex-html 0 "$DMO" quality "$T/hex.vtk" --plot "$T/hex.html"
+check optimize-quads-html 0 "$DMO" optimize "$T/quads.off" -o "$T/quads_out.off" --iterations 3 -q --plot "$T/quads.html"
 ls -a "$T" | grep -q '\.tmp' && { echo "FAIL plot: temporary file left behind"; fails=$((fails + 1)); }
 
 "$PYTHON" - "$T" "$S" <<'PY' || fails=$((fails + 1))
@@ -159,6 +188,10 @@ expect("<title>dmo optimize: " + surface_input.replace("&", "&amp;").replace("<"
 html, d = page_data(f"{T}/fan.html")
 expect(d["truncated"] and 19000 < d["triangles"] <= 20000 and set(d["types"]) == {2, 3} and d["planar"],
        f"fan.html: the last ring cut to the budget ({d['triangles']} triangles of triangles and quads)")
+d = page_data(f"{T}/hex.html")[1]
+expect(d["volume"] and set(d["types"]) == {5} and "points_before" not in d, "hex.html: a volume of hexahedra, no before view")
+d = page_data(f"{T}/quads.html")[1]
+expect(not d["volume"] and not d["planar"] and set(d["types"]) == {3} and "points_before" in d, "quads.html: a quad surface in 3D")
 sys.exit(1 if failed else 0)
 PY
 
@@ -169,9 +202,9 @@ if [ -z "$CHROMIUM" ]; then
     [ "$fails" -eq 0 ] && exit 77
     exit 1
 fi
-# One browser start for the three pages: a page of frames reads each frame's
+# One browser start for all pages: a page of frames reads each frame's
 # result (file:// pages may read each other with --allow-file-access-from-files).
-pages="tet surface fan"
+pages="tet surface fan hex quads"
 {
     echo '<!DOCTYPE html><html><body>'
     for page in $pages; do echo "<iframe src=\"$page.html\" width=\"900\" height=\"600\"></iframe>"; done
