@@ -28,6 +28,7 @@
 #include "dmo/given_surface.hpp"
 #include "allocator.hpp"
 #include "element_kinds.hpp"
+#include "wait_policy.hpp"
 #include "paths.hpp"
 #include "plot_output.hpp"
 #include "report_json.hpp"
@@ -441,6 +442,7 @@ int run_convert(const IoArgs& io) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    dmo::cli::prefer_passive_waiting(argv);
     g_argv = argv;
     CLI::App app{"dmo - Discrete Mesh Optimization: topology-preserving mesh quality improvement by moving vertices"};
     app.footer(kExitCodes);

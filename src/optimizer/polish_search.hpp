@@ -1,6 +1,6 @@
 #pragma once
 // The polish phase's search (polish_evaluator.hpp): its score is smooth, so
-// a few steps of descent in the space's parameters (central differences,
+// a few steps of descent in the space's parameters (forward differences,
 // then backtracking along the scaled gradient) replace the candidate grid at
 // a fraction of its cost. A step is taken only if it strictly improves the
 // score (and, on constrained spaces, stays admissible).
@@ -22,7 +22,7 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
     constexpr double kNone = -std::numeric_limits<double>::infinity();
     constexpr int kSteps = 3;              // descent steps per update
     constexpr double kFirstStep = 0.2;     // of the one-ring extent, halved up to five times
-    constexpr double kDifference = 1e-4;   // of the extent: the central-difference step
+    constexpr double kDifference = 1e-4;   // of the extent: the difference step
     SearchResult<D> r;
     r.start_quality = r.quality = eval.current();
     if (!(r.quality > kNone)) return r;
@@ -41,15 +41,16 @@ SearchResult<Space::dims> search_vertex(const Space& space, Evaluator& eval, con
         for (int k = 0; k < D; ++k) {
             const double h = kDifference * extent[k];
             if (!(h > 0)) continue;
-            typename Space::Param plus = r.param, minus = r.param;
-            plus[k] += h;
-            minus[k] -= h;
-            const double sp = score(plus, x), sm = score(minus, x);
-            // At the edge of the feasible set one side is refused: a one-sided difference.
-            const double slope = sp > kNone && sm > kNone ? (sp - sm) / (2 * h)
-                                 : sp > kNone         ? (sp - r.quality) / h
-                                 : sm > kNone         ? (r.quality - sm) / h
-                                                      : 0.0;
+            // Forward differences (the score here is known); backward where the step forward is refused.
+            typename Space::Param probe = r.param;
+            probe[k] += h;
+            double slope = 0;
+            if (const double sp = score(probe, x); sp > kNone) {
+                slope = (sp - r.quality) / h;
+            } else {
+                probe[k] -= 2 * h;
+                if (const double sm = score(probe, x); sm > kNone) slope = (r.quality - sm) / h;
+            }
             d[k] = slope * extent[k];  // in units of the extent
             length2 += d[k] * d[k];
         }

@@ -109,7 +109,7 @@ void Sweeper::polish_with(Evaluator prototype, OptimizeReport& report) {
         const auto sweep_start = std::chrono::steady_clock::now();
         const int sweep = report.iterations + 1;
         const std::size_t due = select_due();
-        const SweepCounts counts = sweep_colours(sweep, prototype, due < 16 ? 1 : threads_);
+        const SweepCounts counts = sweep_colours(sweep, prototype, threads_for(due));
         refresh_qualities(counts.moved);
         for (std::int32_t e : dirty_list_) dirty_[static_cast<std::size_t>(e)] = 0;
         const SweepQuality now = sweep_quality(q_, changeable_);
@@ -142,8 +142,7 @@ void Sweeper::run_with(const Evaluator& prototype, OptimizeReport& report) {
     for (int sweep = 1; sweep <= o.max_iterations; ++sweep) {
         const auto sweep_start = std::chrono::steady_clock::now();
         const std::size_t due = select_due();
-        // A handful of updates runs on one thread: the result is the same, the barriers cost more than the work.
-        const SweepCounts counts = sweep_colours(sweep, prototype, due < 16 ? 1 : threads_);
+        const SweepCounts counts = sweep_colours(sweep, prototype, threads_for(due));
         const bool all_changed = refresh_qualities(counts.moved);
         const SweepQuality now = sweep_quality(q_, changeable_);
         const std::string violation = guard_violation(p_.mesh.points, logs_, p_.box, now.inverted, inverted_now_, now.min, min_now_);
@@ -177,6 +176,15 @@ void Sweeper::run_with(const Evaluator& prototype, OptimizeReport& report) {
             break;
         }
     }
+}
+
+int Sweeper::threads_for(std::size_t due) const {
+    // Each colour ends at a barrier: with little work per colour the barriers
+    // cost more than the work, and far more when another process holds a core
+    // (a thread waits for one that is not running). Such sweeps run on one
+    // thread; the result is the same.
+    constexpr std::size_t kWorkPerColour = 256;
+    return due < kWorkPerColour * std::max<std::size_t>(1, p_.colors.size()) ? 1 : threads_;
 }
 
 std::size_t Sweeper::select_due() {

@@ -39,6 +39,8 @@ private:
     void polish(OptimizeReport& report);
     template <class Evaluator>
     void polish_with(Evaluator prototype, OptimizeReport& report);
+    /// The threads a sweep with `due` active vertices runs on.
+    int threads_for(std::size_t due) const;
     /// Lists each colour's due vertices for this sweep; returns how many are active.
     std::size_t select_due();
     template <class Evaluator>
