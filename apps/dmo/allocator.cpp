@@ -11,30 +11,36 @@
 
 #include <cstdlib>
 
+#include <unistd.h>
+
 #ifdef DMO_HAVE_MIMALLOC
 #include <mimalloc.h>
-#include <unistd.h>
 #endif
 
 namespace dmo::cli {
 
-void use_large_pages(char** argv) {
+void restart_with_runtime_settings(char** argv) {
+    bool changed = false;
+    const auto prefer = [&](const char* name, const char* value) {
+        if (std::getenv(name) == nullptr && setenv(name, value, 0) == 0) changed = true;
+    };
+    // OpenMP threads that wait at a barrier spin by default: where another
+    // process holds a core, a spinning thread takes the time the thread it
+    // waits for needs, and 2 threads run slower than one. Sleeping costs
+    // microseconds per barrier, and sweeps with little work per colour run on
+    // one thread anyway.
+    prefer("OMP_WAIT_POLICY", "passive");
 #ifdef DMO_HAVE_MIMALLOC
-    // mimalloc takes its large-page option from the environment when the
-    // process starts, before main; so the tool restarts itself once with the
-    // option set. A user's own MIMALLOC_LARGE_OS_PAGES (0 turns it off) is kept.
-    if (std::getenv("MIMALLOC_LARGE_OS_PAGES") != nullptr) return;
+    // A user's own MIMALLOC_LARGE_OS_PAGES (0 turns it off) is kept.
+    prefer("MIMALLOC_LARGE_OS_PAGES", "1");
+#endif
+    if (!changed) return;
     // The executable's own path (not argv[0], which need not name a file).
     char path[4096];
     const ssize_t length = readlink("/proc/self/exe", path, sizeof path - 1);
     if (length <= 0) return;
     path[length] = '\0';
-    if (setenv("MIMALLOC_LARGE_OS_PAGES", "1", 0) != 0) return;
-    execv(path, argv);  // returns only on failure: go on as we are
-    unsetenv("MIMALLOC_LARGE_OS_PAGES");
-#else
-    (void)argv;
-#endif
+    execv(path, argv);  // returns only on failure: go on as we are (the settings then change nothing)
 }
 
 std::string allocator_name() {

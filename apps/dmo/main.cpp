@@ -28,7 +28,6 @@
 #include "dmo/given_surface.hpp"
 #include "allocator.hpp"
 #include "element_kinds.hpp"
-#include "wait_policy.hpp"
 #include "paths.hpp"
 #include "plot_output.hpp"
 #include "report_json.hpp"
@@ -168,7 +167,7 @@ void check_report_path(const OptimizeArgs& a) {
     dmo::cli::check_writable_file("--report", a.report);
 }
 
-char** g_argv = nullptr;  ///< main's arguments (the large-page restart repeats them)
+char** g_argv = nullptr;  ///< main's arguments (the runtime-settings restart repeats them)
 
 // Reads the input while OpenMP starts the optimizer's worker threads: their
 // creation and first scheduling take milliseconds (more on virtual machines),
@@ -197,7 +196,7 @@ int run_optimize(const OptimizeArgs& a) {
     check_report_path(a);
     if (!a.plot.empty()) dmo::cli::check_plot_path(a.plot, a.io.input, {a.io.output, a.report});
     dmo::output_format(a.io.output, dmo::parse_format(a.io.output_format));  // before the work, not after it
-    dmo::cli::use_large_pages(g_argv);
+    dmo::cli::restart_with_runtime_settings(g_argv);
     dmo::Mesh mesh = read_input(a.io, a.options.threads);
     const auto t0 = std::chrono::steady_clock::now();
     dmo::OptimizeOptions o = a.options;
@@ -442,7 +441,6 @@ int run_convert(const IoArgs& io) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    dmo::cli::prefer_passive_waiting(argv);
     g_argv = argv;
     CLI::App app{"dmo - Discrete Mesh Optimization: topology-preserving mesh quality improvement by moving vertices"};
     app.footer(kExitCodes);

@@ -183,7 +183,7 @@ int Sweeper::threads_for(std::size_t due) const {
     // cost more than the work, and far more when another process holds a core
     // (a thread waits for one that is not running). Such sweeps run on one
     // thread; the result is the same.
-    constexpr std::size_t kWorkPerColour = 256;
+    constexpr std::size_t kWorkPerColour = 64;
     return due < kWorkPerColour * std::max<std::size_t>(1, p_.colors.size()) ? 1 : threads_;
 }
 
