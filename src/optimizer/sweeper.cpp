@@ -113,18 +113,11 @@ void Sweeper::polish_with(Evaluator prototype, OptimizeReport& report) {
         refresh_qualities(counts.moved);
         for (std::int32_t e : dirty_list_) dirty_[static_cast<std::size_t>(e)] = 0;
         const SweepQuality now = sweep_quality(q_, changeable_);
-        const std::string violation = guard_violation(p_.mesh.points, logs_, p_.box, now.inverted, inverted_now_, now.min, min_now_);
-        if (!violation.empty()) {
-            undo_sweep();
+        if (const std::string violation = kept_or_undone(now); !violation.empty()) {
             report.warnings.push_back("result guard: polish sweep " + std::to_string(k) + " undone (" + violation + ")");
             break;
         }
-        SweepRecord rec{sweep, now.min, now.mean, counts.updates, counts.moved, counts.max_move, 0.0};
-        rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sweep_start).count();
-        report.vertex_updates += rec.updates;
-        report.iterations = sweep;
-        report.history.push_back(rec);
-        if (o.progress) o.progress(sweep, rec.min_quality, rec.mean_quality);
+        record(sweep, now, counts, sweep_start, report);
         if (counts.moved == 0) break;
     }
 }
@@ -145,20 +138,13 @@ void Sweeper::run_with(const Evaluator& prototype, OptimizeReport& report) {
         const SweepCounts counts = sweep_colours(sweep, prototype, threads_for(due));
         const bool all_changed = refresh_qualities(counts.moved);
         const SweepQuality now = sweep_quality(q_, changeable_);
-        const std::string violation = guard_violation(p_.mesh.points, logs_, p_.box, now.inverted, inverted_now_, now.min, min_now_);
-        if (!violation.empty()) {
-            undo_sweep();
+        if (const std::string violation = kept_or_undone(now); !violation.empty()) {
             report.warnings.push_back("result guard: sweep " + std::to_string(sweep) + " undone (" + violation + ")");
             report.stop_reason = "result guard: " + violation + " (that sweep undone)";
             break;
         }
         refresh_focus(sweep, all_changed, now);
-        SweepRecord rec{sweep, now.min, now.mean, counts.updates, counts.moved, counts.max_move, 0.0};
-        rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sweep_start).count();
-        report.vertex_updates += rec.updates;
-        report.iterations = sweep;
-        report.history.push_back(rec);
-        if (o.progress) o.progress(sweep, rec.min_quality, rec.mean_quality);
+        const SweepRecord rec = record(sweep, now, counts, sweep_start, report);
         if (rec.max_relative_move <= o.tolerance) {
             report.stop_reason = "converged: no vertex moved more than the tolerance";
             break;
@@ -309,6 +295,23 @@ void Sweeper::refresh_focus(int sweep, bool all_changed, const SweepQuality& now
         offset_below_ = focus_below_;
     }
     for (std::int32_t e : dirty_list_) dirty_[static_cast<std::size_t>(e)] = 0;
+}
+
+std::string Sweeper::kept_or_undone(const SweepQuality& now) {
+    std::string violation = guard_violation(p_.mesh.points, logs_, p_.box, now.inverted, inverted_now_, now.min, min_now_);
+    if (!violation.empty()) undo_sweep();
+    return violation;
+}
+
+SweepRecord Sweeper::record(int sweep, const SweepQuality& now, const SweepCounts& counts,
+                            std::chrono::steady_clock::time_point start, OptimizeReport& report) {
+    SweepRecord rec{sweep, now.min, now.mean, counts.updates, counts.moved, counts.max_move, 0.0};
+    rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.vertex_updates += rec.updates;
+    report.iterations = sweep;
+    report.history.push_back(rec);
+    if (p_.options.progress) p_.options.progress(sweep, rec.min_quality, rec.mean_quality);
+    return rec;
 }
 
 void Sweeper::undo_sweep() {

@@ -4,6 +4,7 @@
 // elements to evaluate again (dirty lists), the result guard and the stopping
 // rule. The evaluator is chosen once per run.
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -50,6 +51,11 @@ private:
     /// The per-vertex qualities the focus band reads, and the band itself.
     void refresh_focus(int sweep, bool all_changed, const SweepQuality& now);
     void undo_sweep();
+    /// The result guard on a finished sweep: "" when it holds, else the violation (the sweep undone).
+    std::string kept_or_undone(const SweepQuality& now);
+    /// A kept sweep into the report (history, updates, progress callback).
+    SweepRecord record(int sweep, const SweepQuality& now, const SweepCounts& counts,
+                       std::chrono::steady_clock::time_point start, OptimizeReport& report);
 
     Problem& p_;
     std::vector<double>& q_;
