@@ -4,6 +4,7 @@
 // (closest point) and a unit normal; DMO's candidates are generated in the
 // tangent plane of the vertex and mapped onto the surface by the projector, so
 // every candidate -- and every accepted position -- lies on the surface.
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -14,6 +15,10 @@ namespace dmo {
 struct GivenSurface {
     std::function<Vec3(const Vec3&)> project;  ///< closest point on the surface
     std::function<Vec3(const Vec3&)> normal;   ///< unit normal at a point on the surface
+    /// Optional: projects `count` points at once (`out` may be `points`), for
+    /// projectors that pay per call (Python): a candidate grid level is then
+    /// one call. Empty: `project` is called per point.
+    std::function<void(const Vec3* points, std::size_t count, Vec3* out)> project_many;
     std::string description;                   ///< e.g. "sphere(0,0,0; r=1)"
 
     static GivenSurface plane(const Vec3& point, const Vec3& normal);

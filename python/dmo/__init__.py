@@ -62,11 +62,11 @@ def quality_stats(mesh, metric="mean_ratio", bins=10):
     return _dmo.quality_stats(mesh, metric, bins)
 
 
-def optimize(mesh, options=None, *, fixed=None, **values):
+def optimize(mesh, options=None, *, fixed=None, surface=None, surface_normal=None, **values):
     if isinstance(mesh, Mesh):
-        return _dmo.optimize(mesh, options, fixed=fixed, **values)
+        return _dmo.optimize(mesh, options, fixed=fixed, surface=surface, surface_normal=surface_normal, **values)
     if _is_meshio_mesh(mesh):
-        return _optimize_meshio(mesh, options, fixed=fixed, **values)
+        return _optimize_meshio(mesh, options, fixed=fixed, surface=surface, surface_normal=surface_normal, **values)
     raise TypeError(f"mesh must be a dmo.Mesh or a meshio.Mesh, got {type(mesh).__name__}")
 
 
@@ -92,7 +92,8 @@ def _optimize_signature():
     p = _inspect.Parameter
     types = {"int": int, "float": float, "bool": bool, "str": str}
     params = [p("mesh", p.POSITIONAL_OR_KEYWORD), p("options", p.POSITIONAL_OR_KEYWORD, default=None),
-              p("fixed", p.KEYWORD_ONLY, default=None)]
+              p("fixed", p.KEYWORD_ONLY, default=None), p("surface", p.KEYWORD_ONLY, default=None),
+              p("surface_normal", p.KEYWORD_ONLY, default=None)]
     params += [p(e["name"], p.KEYWORD_ONLY, default=e["default"], annotation=types[e["type"]])
                for e in OPTIONS if e["python"]]
     params.append(p("progress", p.KEYWORD_ONLY, default=None))

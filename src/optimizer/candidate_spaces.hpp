@@ -108,6 +108,27 @@ struct GivenSurfaceSpace {
     Param start() const { return Param{}; }
     Param extent() const { return extents; }
     Vec3 map(const Param& xi) const { return surface->project(origin + xi[0] * axes[0] + xi[1] * axes[1]); }
+    /// map() of xi[0..m) at once: one projector call where the surface projects many points.
+    void map_many(const Param* xi, int m, Vec3* out) const {
+        for (int i = 0; i < m; ++i) out[i] = origin + xi[i][0] * axes[0] + xi[i][1] * axes[1];
+        if (surface->project_many) {
+            surface->project_many(out, static_cast<std::size_t>(m), out);
+        } else {
+            for (int i = 0; i < m; ++i) out[i] = surface->project(out[i]);
+        }
+    }
+    /// A level's grid (last axis fastest) at once: one projector call where the surface projects many points.
+    void map_grid(const std::array<std::array<double, 64>, 2>& axis, int n, Vec3* out) const {
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                out[i * n + j] = origin + axis[0][static_cast<std::size_t>(i)] * axes[0] + axis[1][static_cast<std::size_t>(j)] * axes[1];
+        const auto count = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
+        if (surface->project_many) {
+            surface->project_many(out, count, out);
+        } else {
+            for (std::size_t k = 0; k < count; ++k) out[k] = surface->project(out[k]);
+        }
+    }
 };
 
 /// A line through the vertex along the surface normal, within the guard: lets

@@ -103,6 +103,9 @@ typename Space::Param params_of(const Axes& axis, int index, int n, const Space&
 template <class Space, class Axes>
 void generate(const Space& space, const Axes& axis, int n, Vec3* out, bool screen = false) {
     constexpr int D = Space::dims;
+    if constexpr (requires { space.map_grid(axis, n, out); }) {
+        return space.map_grid(axis, n, out);  // the space maps the whole level at once
+    }
     const auto map = [&](const typename Space::Param& xi) {
         if constexpr (requires { space.map_screen(xi); }) return screen ? space.map_screen(xi) : space.map(xi);
         else return space.map(xi);

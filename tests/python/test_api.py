@@ -197,7 +197,7 @@ class SignatureTest(unittest.TestCase):
     def test_signatures(self):
         sig = inspect.signature(dmo.optimize)
         names = [e["name"] for e in dmo.OPTIONS if e["python"]]
-        self.assertEqual(list(sig.parameters), ["mesh", "options", "fixed", *names, "progress"])
+        self.assertEqual(list(sig.parameters), ["mesh", "options", "fixed", "surface", "surface_normal", *names, "progress"])
         for e in dmo.OPTIONS:
             if e["python"]:
                 self.assertEqual(sig.parameters[e["name"]].default, e["default"])
@@ -225,7 +225,7 @@ class SignatureTest(unittest.TestCase):
         fields = {n.target.id for n in top["OptimizeOptions"].body if isinstance(n, ast.AnnAssign)}
         self.assertEqual(fields, {e["name"] for e in dmo.OPTIONS if e["python"]} | {"progress"})
         stub_optimize = [a.arg for a in top["optimize"].args.args + top["optimize"].args.kwonlyargs]
-        self.assertEqual(stub_optimize, ["mesh", "options", "fixed"])
+        self.assertEqual(stub_optimize, ["mesh", "options", "fixed", "surface", "surface_normal"])
         for cls in ("Mesh", "Block"):
             members = {n.name for n in top[cls].body if isinstance(n, ast.FunctionDef)}
             public = {name for name in dir(getattr(dmo, cls)) if not name.startswith("_")}

@@ -522,7 +522,7 @@ class IoTest(unittest.TestCase):
 def load_tests(loader, tests, pattern):
     """The other test files of this folder run with this one (the python_bindings test)."""
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    for name in ("test_api", "test_meshio"):
+    for name in ("test_api", "test_meshio", "test_surface"):
         tests.addTests(loader.loadTestsFromName(name))
     return tests
 
