@@ -56,12 +56,12 @@ inline PlaneXYSpace plane_xy_space(const Problem& p, std::int32_t v) {
     return space;
 }
 
-/// Surface meshes with a given surface: the tangent plane mapped onto it.
-inline GivenSurfaceSpace given_surface_space(const Problem& p, std::int32_t v) {
+/// Surface meshes with a given surface: the tangent plane (normal `n` at the vertex) mapped onto it.
+inline GivenSurfaceSpace given_surface_space(const Problem& p, std::int32_t v, const Vec3& n) {
     GivenSurfaceSpace space;
     space.surface = p.options.surface.get();
     space.origin = p.mesh.points[v];
-    space.axes = plane_axes(p.options.surface->normal(space.origin));
+    space.axes = plane_axes(n);
     space.extents = ring_extents<2>(p, v, space.origin, space.axes);
     return space;
 }

@@ -86,8 +86,9 @@ double update_in_plane(Problem& p, std::int32_t v, Evaluator& eval, UpdateScratc
 /// On a given surface; folding is measured against each element's input normal.
 template <class Evaluator>
 double update_on_given_surface(Problem& p, std::int32_t v, Evaluator& eval, UpdateScratch& u) {
-    eval.gather(p.topology, p.mesh.points, v, p.options.surface->normal(p.mesh.points[v]), element_normals(p));
-    return accept(p, v, search_vertex(given_surface_space(p, v), eval, p.search, u.search), eval);
+    const Vec3 normal = p.options.surface->normal(p.mesh.points[v]);  // once: a projector may pay per call
+    eval.gather(p.topology, p.mesh.points, v, normal, element_normals(p));
+    return accept(p, v, search_vertex(given_surface_space(p, v, normal), eval, p.search, u.search), eval);
 }
 
 /// On an input polyline (planar boundaries, surface feature lines): the vertex
