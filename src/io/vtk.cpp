@@ -252,6 +252,10 @@ private:
                 fail("cell offsets must run from 0 to the connectivity size " + std::to_string(size));
         } else {
             const std::vector<std::int64_t> list = read_ints(static_cast<std::uint64_t>(size), NumType::Int32, "cell list value");
+            // Each cell takes at least its node count from the list: a larger count is not believed (nor reserved for).
+            if (static_cast<std::uint64_t>(n) > list.size())
+                fail(std::to_string(n) + " cells need at least as many CELLS list values, but the list size is " +
+                     std::to_string(size));
             cells.offsets.assign(1, 0);
             cells.offsets.reserve(static_cast<std::size_t>(n) + 1);
             cells.connectivity.clear();
