@@ -89,6 +89,11 @@ std::vector<std::int32_t> element_regions(const Mesh& mesh, const MeshFrame& fra
     std::size_t all = 0;
     for (const ElementBlock& block : mesh.blocks) all += block.size();
     const DataArray* material = material_array(mesh, all);
+    // Untagged meshes (the common case) are one region: nothing to look up per element.
+    const bool tagged = std::any_of(mesh.blocks.begin(), mesh.blocks.end(), [&](const ElementBlock& b) {
+        return frame.optimised(b.type) && !(b.ref.empty() && b.entity.empty());
+    });
+    if (!tagged && !material) return {};
     std::map<std::array<std::int64_t, 3>, std::int32_t> ids;
     std::vector<std::int32_t> regions;
     std::size_t global = 0;
@@ -97,7 +102,7 @@ std::vector<std::int32_t> element_regions(const Mesh& mesh, const MeshFrame& fra
             for (std::size_t e = 0; e < block.size(); ++e) {
                 const std::array<std::int64_t, 3> key{block.ref.empty() ? 0 : block.ref[e], block.entity.empty() ? 0 : block.entity[e],
                                                       material ? static_cast<std::int64_t>(material->value(global + e)) : 0};
-                regions.push_back(ids.emplace(key, static_cast<std::int32_t>(ids.size())).first->second);
+                regions.push_back(ids.try_emplace(key, static_cast<std::int32_t>(ids.size())).first->second);
             }
         global += block.size();
     }
